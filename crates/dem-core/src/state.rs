@@ -1,0 +1,666 @@
+//! The engine's state: bodies (grains and the two blocks), their shapes, the contact list
+//! with its history, the forces of the last evaluation and the energy ledger.
+
+use polyclip::{ConvexPolygon, Vec2};
+use serde::{Deserialize, Serialize};
+
+use crate::contact::Pair;
+use crate::{DemError, Ledger, Params, step};
+
+/// What a body is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum BodyKind {
+    /// A grain: translates and rotates.
+    Grain,
+    /// The lower block: fixed.
+    LowerBlock,
+    /// The upper block: translates in x and y, never rotates.
+    UpperBlock,
+}
+
+/// One rigid body's kinematic state. Positions are kept wrapped into the period
+/// (`0 ≤ x < L` for a grain's centroid and for a block's origin) with the number of
+/// periods crossed in `image`: the unwrapped x is `position.x + image·L`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Body {
+    /// What the body is.
+    pub kind: BodyKind,
+    /// The reference point (a grain's centroid, a block's origin), x wrapped (m).
+    pub position: Vec2,
+    /// Periods crossed: the unwrapped x is `position.x + image·L`.
+    pub image: i64,
+    /// The angle turned counter-clockwise since the setup (rad).
+    pub angle: f64,
+    /// Velocity (m/s).
+    pub velocity: Vec2,
+    /// Angular velocity, counter-clockwise (rad/s).
+    pub angular_velocity: f64,
+    /// Mass (kg); infinite for the lower block.
+    pub mass_kg: f64,
+    /// Polar moment of inertia about the reference point (kg·m²); infinite for blocks.
+    pub inertia_kg_m2: f64,
+    pub(crate) inv_mass: f64,
+    pub(crate) inv_inertia: f64,
+    /// The displacement and turn of the last drift (scratch, valid within a step).
+    #[serde(skip)]
+    pub(crate) drift: (Vec2, f64),
+}
+
+impl Body {
+    /// The unwrapped position (m).
+    #[must_use]
+    pub fn unwrapped_position(&self, period_m: f64) -> Vec2 {
+        Vec2::new(
+            self.position.x + self.image as f64 * period_m,
+            self.position.y,
+        )
+    }
+
+    /// Translational plus rotational kinetic energy (J); zero for the fixed block.
+    #[must_use]
+    pub fn kinetic_energy(&self) -> f64 {
+        let translational = if self.mass_kg.is_finite() {
+            0.5 * self.mass_kg * self.velocity.length_squared()
+        } else {
+            0.0
+        };
+        let rotational = if self.inertia_kg_m2.is_finite() {
+            0.5 * self.inertia_kg_m2 * self.angular_velocity * self.angular_velocity
+        } else {
+            0.0
+        };
+        translational + rotational
+    }
+}
+
+/// A polygon fixed to a body: a grain's own shape, or one polygon of a block's face.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub(crate) struct Shape {
+    /// The polygon in the body's frame (origin at the body's reference point, angle 0).
+    pub(crate) local: ConvexPolygon,
+    /// The owning body.
+    pub(crate) body: u32,
+    /// √(A/π), paper Eq. 3's r.
+    pub(crate) radius_m: f64,
+    /// The polygon's centroid in the body frame.
+    pub(crate) centre: Vec2,
+    /// The largest distance from `centre` to a vertex.
+    pub(crate) bound_m: f64,
+}
+
+/// The bodies of a shear band at rest, in world coordinates, as the application builds
+/// them from a tessellation.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Setup {
+    /// The period L of the strip in x (m).
+    pub period_m: f64,
+    /// The grains (each narrower than half the period).
+    pub grains: Vec<ConvexPolygon>,
+    /// The lower block's face polygons, fused to the fixed block.
+    pub lower_face: Vec<ConvexPolygon>,
+    /// The y of the lower block's flat back: its face polygons tile the strip from here
+    /// up to the jagged face (m).
+    pub lower_back_y_m: f64,
+    /// The upper block's face polygons, fused to the block.
+    pub upper_face: Vec<ConvexPolygon>,
+    /// The y of the upper block's flat back: its face polygons tile the strip from the
+    /// jagged face up to here (m).
+    pub upper_back_y_m: f64,
+    /// The upper block's mass M (kg): its inertia. Its weight is the caller's load.
+    pub upper_mass_kg: f64,
+}
+
+/// The whole state of a run: everything the next step reads.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct State {
+    pub(crate) period_m: f64,
+    /// Grains first (in the setup's order), then the lower block, then the upper block.
+    pub(crate) bodies: Vec<Body>,
+    pub(crate) shapes: Vec<Shape>,
+    pub(crate) lower_back_y_m: f64,
+    pub(crate) upper_back_y_m: f64,
+    /// Σ of the shapes' areas (m²), for the pore area.
+    pub(crate) shape_area_m2: f64,
+    /// Candidate pairs, sorted by (a, b, image), with their contact history.
+    pub(crate) pairs: Vec<Pair>,
+    /// Unwrapped positions and angles of the bodies at the last rebuild.
+    pub(crate) rebuilt_at: Vec<(Vec2, f64)>,
+    /// The forces of the last evaluation on each body.
+    pub(crate) forces: Vec<BodyForces>,
+    pub(crate) ledger: Ledger,
+    pub(crate) time_s: f64,
+    pub(crate) steps: u64,
+    /// The shapes in world coordinates (derived; rebuilt after a restore).
+    #[serde(skip)]
+    pub(crate) world: Vec<ConvexPolygon>,
+    /// The largest bounding radius of a shape (m).
+    pub(crate) max_bound_m: f64,
+    /// Contacts and their summed overlap area at the last evaluation.
+    pub(crate) touching: usize,
+    pub(crate) overlap_m2: f64,
+    /// For each body, its pairs as `pair << 1 | side` (side 1 when it is the pair's `b`),
+    /// in pair order, between `adjacency_offsets[i]` and `adjacency_offsets[i + 1]`
+    /// (derived from the pairs; rebuilt with them).
+    #[serde(skip)]
+    pub(crate) adjacency: Vec<u32>,
+    #[serde(skip)]
+    pub(crate) adjacency_offsets: Vec<u32>,
+    /// The length of the last drift (s; scratch, valid within a step).
+    #[serde(skip)]
+    pub(crate) time_drift_s: f64,
+}
+
+/// The forces of the last evaluation on one body, by kind.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub(crate) struct BodyForces {
+    /// Contact forces (elastic, damping, tangential) and their torque.
+    pub(crate) contact: Vec2,
+    pub(crate) contact_torque: f64,
+    /// The pressure force per pascal of excess pressure, and its torque.
+    pub(crate) pressure_unit: Vec2,
+    pub(crate) pressure_unit_torque: f64,
+    /// The global damping force and torque.
+    pub(crate) damping: Vec2,
+    pub(crate) damping_torque: f64,
+    /// Σ of the contact stiffnesses k_n + k_t (N/m), for ω.
+    pub(crate) stiffness: f64,
+}
+
+impl State {
+    /// Builds the state of `setup` at rest and evaluates its forces once, after checking
+    /// the parameters and the a-priori stability of `params.dt_s`
+    /// ([`crate::a_priori_stability`]).
+    ///
+    /// # Errors
+    ///
+    /// [`DemError::Param`] for a bad parameter or period, [`DemError::BadBody`] for a
+    /// grain too wide for the period or a bad upper mass, and [`DemError::Unstable`] when
+    /// the time step is above the integrator's limit.
+    pub fn new(params: &Params, setup: Setup) -> Result<Self, DemError> {
+        params.validate()?;
+        let period = setup.period_m;
+        if !(period.is_finite() && period > 0.0) {
+            return Err(DemError::Param {
+                field: "period_m",
+                value: period,
+                allowed: "a finite number > 0",
+            });
+        }
+        for (name, y) in [
+            ("lower_back_y_m", setup.lower_back_y_m),
+            ("upper_back_y_m", setup.upper_back_y_m),
+        ] {
+            if !y.is_finite() {
+                return Err(DemError::Param {
+                    field: name,
+                    value: y,
+                    allowed: "a finite number",
+                });
+            }
+        }
+        let m_upper = setup.upper_mass_kg;
+        if !(m_upper.is_finite() && m_upper > 0.0) {
+            return Err(DemError::BadBody {
+                body: "upper block".into(),
+                reason: format!("mass {m_upper} kg must be finite and > 0"),
+            });
+        }
+        let rho_h = params.density_kg_m3 * params.thickness_m;
+        let n_grains = setup.grains.len();
+        let mut bodies = Vec::with_capacity(n_grains + 2);
+        let mut shapes =
+            Vec::with_capacity(n_grains + setup.lower_face.len() + setup.upper_face.len());
+        for (i, polygon) in setup.grains.iter().enumerate() {
+            let bounds = polygon.bounding_box();
+            if bounds.max.x - bounds.min.x >= 0.5 * period {
+                return Err(DemError::BadBody {
+                    body: format!("grain {i}"),
+                    reason: format!(
+                        "width {} m is not less than half the period {period} m",
+                        bounds.max.x - bounds.min.x
+                    ),
+                });
+            }
+            let c = polygon.centroid();
+            let (x, image) = wrap(c.x, period);
+            let mass = rho_h * polygon.area();
+            let inertia = rho_h * polygon.polar_moment();
+            bodies.push(Body {
+                kind: BodyKind::Grain,
+                position: Vec2::new(x, c.y),
+                image,
+                angle: 0.0,
+                velocity: Vec2::ZERO,
+                angular_velocity: 0.0,
+                mass_kg: mass,
+                inertia_kg_m2: inertia,
+                inv_mass: 1.0 / mass,
+                inv_inertia: 1.0 / inertia,
+                drift: (Vec2::ZERO, 0.0),
+            });
+            shapes.push(Shape::new(polygon.translated(-c), i));
+        }
+        let block = |kind| Body {
+            kind,
+            position: Vec2::ZERO,
+            image: 0,
+            angle: 0.0,
+            velocity: Vec2::ZERO,
+            angular_velocity: 0.0,
+            mass_kg: if kind == BodyKind::UpperBlock {
+                m_upper
+            } else {
+                f64::INFINITY
+            },
+            inertia_kg_m2: f64::INFINITY,
+            inv_mass: if kind == BodyKind::UpperBlock {
+                1.0 / m_upper
+            } else {
+                0.0
+            },
+            inv_inertia: 0.0,
+            drift: (Vec2::ZERO, 0.0),
+        };
+        bodies.push(block(BodyKind::LowerBlock));
+        bodies.push(block(BodyKind::UpperBlock));
+        for (face, body) in [
+            (&setup.lower_face, n_grains),
+            (&setup.upper_face, n_grains + 1),
+        ] {
+            for polygon in face {
+                shapes.push(Shape::new(polygon.clone(), body));
+            }
+        }
+        let shape_area_m2 = shapes.iter().map(|s| s.local.area()).sum();
+        let max_bound_m = shapes.iter().map(|s| s.bound_m).fold(0.0, f64::max);
+        let n_bodies = bodies.len();
+        let mut state = Self {
+            period_m: period,
+            bodies,
+            shapes,
+            lower_back_y_m: setup.lower_back_y_m,
+            upper_back_y_m: setup.upper_back_y_m,
+            shape_area_m2,
+            pairs: Vec::new(),
+            rebuilt_at: Vec::new(),
+            forces: vec![BodyForces::default(); n_bodies],
+            ledger: Ledger::default(),
+            time_s: 0.0,
+            steps: 0,
+            world: Vec::new(),
+            time_drift_s: 0.0,
+            max_bound_m,
+            touching: 0,
+            overlap_m2: 0.0,
+            adjacency: Vec::new(),
+            adjacency_offsets: Vec::new(),
+        };
+        crate::broad::check_period(&state, params)?;
+        let report = crate::stability::a_priori_stability(params, &state);
+        report.check(params)?;
+        state.refresh_world();
+        step::evaluate_at_rest(params, &mut state)?;
+        Ok(state)
+    }
+
+    /// The bodies where they are now, at rest, as a new setup (the upper block's face and
+    /// back moved with it): to restart from a settled packing with other laws, or to tile
+    /// it.
+    #[must_use]
+    pub fn to_setup(&self) -> Setup {
+        let of = |kind: BodyKind| -> Vec<ConvexPolygon> {
+            self.polygons()
+                .filter(|(_, k)| *k == kind)
+                .map(|(p, _)| p.clone())
+                .collect()
+        };
+        let upper = self.upper_block();
+        Setup {
+            period_m: self.period_m,
+            grains: of(BodyKind::Grain),
+            lower_face: of(BodyKind::LowerBlock),
+            lower_back_y_m: self.lower_back_y_m,
+            upper_face: of(BodyKind::UpperBlock),
+            upper_back_y_m: self.upper_back_y_m + upper.position.y,
+            upper_mass_kg: upper.mass_kg,
+        }
+    }
+
+    /// Recomputes every shape's world polygon from the bodies' state.
+    pub(crate) fn refresh_world(&mut self) {
+        if self.world.len() != self.shapes.len() {
+            self.world = self.shapes.iter().map(|s| s.local.clone()).collect();
+        }
+        let (shapes, bodies) = (&self.shapes, &self.bodies);
+        crate::chunks::map_chunks(&mut self.world, |first, chunk| {
+            for (shape, world) in shapes[first..].iter().zip(chunk) {
+                let body = &bodies[shape.body as usize];
+                match body.kind {
+                    // The lower block never moves: its world polygons are its local ones.
+                    BodyKind::LowerBlock => {}
+                    BodyKind::UpperBlock => {
+                        shape.local.transform_into(1.0, 0.0, body.position, world);
+                    }
+                    BodyKind::Grain => {
+                        let (sin, cos) = body.angle.sin_cos();
+                        shape.local.transform_into(cos, sin, body.position, world);
+                    }
+                }
+            }
+        });
+    }
+
+    /// Lists each body's pairs in pair order (see `adjacency`).
+    pub(crate) fn build_adjacency(&mut self) {
+        let n = self.bodies.len();
+        let mut offsets = vec![0u32; n + 1];
+        for pair in &self.pairs {
+            offsets[self.shapes[pair.a as usize].body as usize + 1] += 1;
+            offsets[self.shapes[pair.b as usize].body as usize + 1] += 1;
+        }
+        for i in 0..n {
+            offsets[i + 1] += offsets[i];
+        }
+        let mut fill: Vec<u32> = offsets[..n].to_vec();
+        let mut adjacency = vec![0u32; 2 * self.pairs.len()];
+        for (k, pair) in self.pairs.iter().enumerate() {
+            for (shape, side) in [(pair.a, 0), (pair.b, 1)] {
+                let body = self.shapes[shape as usize].body as usize;
+                adjacency[fill[body] as usize] = (k as u32) << 1 | side;
+                fill[body] += 1;
+            }
+        }
+        self.adjacency = adjacency;
+        self.adjacency_offsets = offsets;
+    }
+
+    /// The period L (m).
+    #[must_use]
+    pub fn period_m(&self) -> f64 {
+        self.period_m
+    }
+
+    /// The number of grains.
+    #[must_use]
+    pub fn grain_count(&self) -> usize {
+        self.bodies.len() - 2
+    }
+
+    /// All bodies: the grains, then the lower block, then the upper block.
+    #[must_use]
+    pub fn bodies(&self) -> &[Body] {
+        &self.bodies
+    }
+
+    /// The grains.
+    #[must_use]
+    pub fn grains(&self) -> &[Body] {
+        &self.bodies[..self.grain_count()]
+    }
+
+    /// The upper block.
+    #[must_use]
+    pub fn upper_block(&self) -> &Body {
+        &self.bodies[self.bodies.len() - 1]
+    }
+
+    /// The index of the upper block among [`State::bodies`].
+    pub(crate) fn upper_index(&self) -> usize {
+        self.bodies.len() - 1
+    }
+
+    /// Grain `i`'s polygon in world coordinates (x wrapped with its centroid).
+    #[must_use]
+    pub fn grain_polygon(&self, i: usize) -> &ConvexPolygon {
+        &self.world[i]
+    }
+
+    /// Every shape's polygon in world coordinates with its owner: the grains (one each,
+    /// in order), then the lower face, then the upper face.
+    pub fn polygons(&self) -> impl Iterator<Item = (&ConvexPolygon, BodyKind)> {
+        self.world
+            .iter()
+            .zip(&self.shapes)
+            .map(|(p, s)| (p, self.bodies[s.body as usize].kind))
+    }
+
+    /// The force of the last evaluation's contacts on body `i` (N), pressure not included.
+    #[must_use]
+    pub fn contact_force(&self, i: usize) -> Vec2 {
+        self.forces[i].contact
+    }
+
+    /// The pressure force on body `i` at excess pressure `p` (N), as the last
+    /// evaluation's geometry gives it: the lift `p·L·h` on the upper block, and under the
+    /// wetted-sides reading the pulls `p·h·|S|` across its contacts.
+    #[must_use]
+    pub fn pressure_force(&self, params: &Params, i: usize, excess_pressure_pa: f64) -> Vec2 {
+        let lift = if i == self.upper_index() {
+            Vec2::new(0.0, self.period_m * params.thickness_m)
+        } else {
+            Vec2::ZERO
+        };
+        (self.forces[i].pressure_unit + lift) * excess_pressure_pa
+    }
+
+    /// Sets grain `i`'s velocity (m/s) and angular velocity (rad/s), between steps; the
+    /// change of kinetic energy is booked as drive work, so the ledger still closes.
+    ///
+    /// # Errors
+    ///
+    /// [`DemError::Param`] when `i` is not a grain or a value is not finite.
+    pub fn set_grain_velocity(
+        &mut self,
+        i: usize,
+        velocity: Vec2,
+        angular_velocity: f64,
+    ) -> Result<(), DemError> {
+        if i >= self.grain_count() {
+            return Err(DemError::Param {
+                field: "grain index",
+                value: i as f64,
+                allowed: "less than the number of grains",
+            });
+        }
+        if !(velocity.is_finite() && angular_velocity.is_finite()) {
+            let value = [velocity.x, velocity.y, angular_velocity]
+                .into_iter()
+                .find(|v| !v.is_finite())
+                .unwrap_or(f64::NAN);
+            return Err(DemError::Param {
+                field: "grain velocity",
+                value,
+                allowed: "finite components",
+            });
+        }
+        let body = &mut self.bodies[i];
+        let before = body.kinetic_energy();
+        body.velocity = velocity;
+        body.angular_velocity = angular_velocity;
+        self.ledger.drive_work_j += body.kinetic_energy() - before;
+        Ok(())
+    }
+
+    /// The energy ledger, accumulated since the setup.
+    #[must_use]
+    pub fn ledger(&self) -> &Ledger {
+        &self.ledger
+    }
+
+    /// Simulated time since the setup (s).
+    #[must_use]
+    pub fn time_s(&self) -> f64 {
+        self.time_s
+    }
+
+    /// Steps taken since the setup.
+    #[must_use]
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    /// The kinetic energy of all bodies (J).
+    #[must_use]
+    pub fn kinetic_energy(&self) -> f64 {
+        self.bodies.iter().map(Body::kinetic_energy).sum()
+    }
+
+    /// The kinetic energy of all bodies split into its translational and rotational
+    /// parts (J).
+    #[must_use]
+    pub fn kinetic_energy_parts(&self) -> (f64, f64) {
+        self.bodies.iter().fold((0.0, 0.0), |(t, r), b| {
+            let rotational = if b.inertia_kg_m2.is_finite() {
+                0.5 * b.inertia_kg_m2 * b.angular_velocity * b.angular_velocity
+            } else {
+                0.0
+            };
+            (t + b.kinetic_energy() - rotational, r + rotational)
+        })
+    }
+
+    /// The kinetic energy of the grains alone (J).
+    #[must_use]
+    pub fn grain_kinetic_energy(&self) -> f64 {
+        self.grains().iter().map(Body::kinetic_energy).sum()
+    }
+
+    /// The ledger's residual, ΔE_kin − ΣW (J): the integrator's energy error.
+    #[must_use]
+    pub fn energy_residual(&self) -> f64 {
+        self.kinetic_energy() - self.ledger.kinetic_start_j - self.ledger.total_work_j()
+    }
+
+    /// The contacts of the last evaluation: the pairs whose polygons overlap.
+    pub fn contacts(&self) -> impl Iterator<Item = ContactView> + '_ {
+        self.pairs
+            .iter()
+            .filter(|p| p.touching)
+            .map(|p| ContactView {
+                bodies: [
+                    self.shapes[p.a as usize].body as usize,
+                    self.shapes[p.b as usize].body as usize,
+                ],
+                image: p.image,
+                area_m2: p.area_m2,
+                chord_m: p.chord_m,
+                normal: p.normal,
+                characteristic_length_m: 2.0
+                    / (1.0 / self.shapes[p.a as usize].radius_m
+                        + 1.0 / self.shapes[p.b as usize].radius_m),
+                elastic_force_n: p.elastic_n,
+                tangential_force_n: p.tangential_n,
+            })
+    }
+
+    /// The pore area between the two faces (m²): the strip between the blocks' backs,
+    /// less every shape's area, plus every overlap's (each pairwise overlap once; exact
+    /// while no point lies in three bodies).
+    #[must_use]
+    pub fn pore_area_m2(&self) -> f64 {
+        let top = self.upper_block().position.y + self.upper_back_y_m;
+        let overlaps: f64 = self
+            .pairs
+            .iter()
+            .filter(|p| p.touching)
+            .map(|p| p.area_m2)
+            .sum();
+        self.period_m * (top - self.lower_back_y_m) - self.shape_area_m2 + overlaps
+    }
+}
+
+/// One contact of the last evaluation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ContactView {
+    /// The two bodies, as indices into [`State::bodies`]: the normal points from the
+    /// first into the second.
+    pub bodies: [usize; 2],
+    /// The periodic image of the second body, relative to the unwrapped positions.
+    pub image: i64,
+    /// The overlap's area (m²).
+    pub area_m2: f64,
+    /// The chord length |S| (m).
+    pub chord_m: f64,
+    /// The unit normal.
+    pub normal: Vec2,
+    /// L_c, with 1/L_c = ½(1/r_i + 1/r_j) (m).
+    pub characteristic_length_m: f64,
+    /// The elastic normal force (N).
+    pub elastic_force_n: f64,
+    /// The tangential force on the second body along the normal turned a quarter
+    /// counter-clockwise (N).
+    pub tangential_force_n: f64,
+}
+
+impl Shape {
+    fn new(local: ConvexPolygon, body: usize) -> Self {
+        let centre = local.centroid();
+        let bound_m = local
+            .vertices()
+            .iter()
+            .map(|&v| (v - centre).length())
+            .fold(0.0, f64::max);
+        Self {
+            radius_m: local.equivalent_radius(),
+            local,
+            body: u32::try_from(body).expect("fewer than 2^32 bodies"),
+            centre,
+            bound_m,
+        }
+    }
+}
+
+/// `x` wrapped into `[0, period)`, with the number of periods taken off.
+pub(crate) fn wrap(x: f64, period: f64) -> (f64, i64) {
+    let image = (x / period).floor();
+    let mut wrapped = x - image * period;
+    let mut image = image as i64;
+    // Rounding can leave `x − image·period` equal to `period`.
+    if wrapped >= period {
+        wrapped -= period;
+        image += 1;
+    }
+    (wrapped.max(0.0), image)
+}
+
+impl State {
+    /// Checks the indices a decoded state relies on, so that a corrupt checkpoint is an
+    /// error rather than a panic later.
+    pub(crate) fn check_consistent(&self) -> Result<(), DemError> {
+        let bad = |what: &str| Err(DemError::Checkpoint(format!("inconsistent state: {what}")));
+        let n = self.bodies.len();
+        if n < 2
+            || self.bodies[n - 2].kind != BodyKind::LowerBlock
+            || self.bodies[n - 1].kind != BodyKind::UpperBlock
+            || self.bodies[..n - 2]
+                .iter()
+                .any(|b| b.kind != BodyKind::Grain)
+        {
+            return bad("bodies are not grains followed by the two blocks");
+        }
+        if self.forces.len() != n || !(self.rebuilt_at.is_empty() || self.rebuilt_at.len() == n) {
+            return bad("per-body arrays of the wrong length");
+        }
+        if self.shapes.iter().any(|s| s.body as usize >= n)
+            || self
+                .shapes
+                .iter()
+                .take(n - 2)
+                .enumerate()
+                .any(|(i, s)| s.body as usize != i)
+            || self.shapes.len() < n - 2
+        {
+            return bad("shapes and bodies do not match");
+        }
+        let m = self.shapes.len() as u32;
+        if self.pairs.iter().any(|p| p.a >= p.b || p.b >= m)
+            || self.pairs.windows(2).any(|w| w[0].key() >= w[1].key())
+        {
+            return bad("pairs out of order or out of range");
+        }
+        if !(self.period_m.is_finite() && self.period_m > 0.0) {
+            return bad("period");
+        }
+        Ok(())
+    }
+}
