@@ -73,10 +73,15 @@ pub(crate) fn rebuild(state: &mut State, params: &Params) {
         .iter()
         .map(|c| c.y)
         .fold(f64::NEG_INFINITY, f64::max);
-    let ny = (((y_max - y_min) / cell).floor() as usize) + 1;
+    // Rows at least a cell high, and no more rows than four per shape: a grain thrown far
+    // off would otherwise ask for a grid as tall as its flight. Taller rows only add
+    // candidates, never lose one.
+    let span = (y_max - y_min).max(0.0);
+    let cell_h = cell.max(span / (4 * centres.len() + 1) as f64);
+    let ny = ((span / cell_h).floor() as usize).min(4 * centres.len()) + 1;
     let cell_of = |c: Vec2| -> (usize, usize) {
         let ix = ((c.x / cell_w) as usize).min(nx - 1);
-        let iy = (((c.y - y_min) / cell) as usize).min(ny - 1);
+        let iy = (((c.y - y_min) / cell_h) as usize).min(ny - 1);
         (ix, iy)
     };
     // Counting sort of the shapes into cells (row-major), so that the build is O(N).

@@ -180,6 +180,8 @@ pub(crate) struct Laws {
     yh: f64,
     h: f64,
     kappa: f64,
+    /// √κ: the tangential damper is √κ times the normal one.
+    sqrt_kappa: f64,
     zeta: f64,
     mu: f64,
     /// 1/ℓ₀ for the conservative normal law.
@@ -195,6 +197,7 @@ impl Laws {
             yh: params.young_modulus_pa * params.thickness_m,
             h: params.thickness_m,
             kappa: params.tangential_stiffness_ratio,
+            sqrt_kappa: params.tangential_stiffness_ratio.sqrt(),
             zeta: params.damping_ratio(),
             mu: params.friction,
             inv_reference_chord: match params.normal_law {
@@ -297,15 +300,14 @@ pub(crate) fn evaluate(pair: &mut Pair, frame: &Frame<'_>) -> Delta {
             let v = relative_velocity(ba, bb, arm_a, arm_b);
             let (v_n, v_t) = (v.dot(n), v.dot(t));
             let inv_m = ba.inv_mass + bb.inv_mass;
-            // Two bodies of infinite mass (the blocks, one driven) get no damping.
-            let damper = |k: f64| {
-                if inv_m > 0.0 {
-                    2.0 * laws.zeta * (k / inv_m).sqrt()
-                } else {
-                    0.0
-                }
+            // The normal damper 2ζ·√(m_eff·k_n); two bodies of infinite mass (the blocks,
+            // one driven) get none.
+            let c_n = if inv_m > 0.0 {
+                2.0 * laws.zeta * (k_n / inv_m).sqrt()
+            } else {
+                0.0
             };
-            let damping_n = -damper(k_n) * v_n;
+            let damping_n = -c_n * v_n;
             let pull = if laws.wetted { -laws.h * chord } else { 0.0 };
             // The friction cap: the elastic force, less the pressure pull when it acts.
             let cap = laws.mu * (elastic + p * pull).max(0.0);
@@ -313,7 +315,8 @@ pub(crate) fn evaluate(pair: &mut Pair, frame: &Frame<'_>) -> Delta {
                 None => {
                     let k_t = laws.kappa * k_n;
                     let xi_trial = if pair.touching { pair.xi_m } else { 0.0 } + v_t * tau;
-                    let damping_t = -damper(k_t) * v_t;
+                    // 2ζ·√(m_eff·k_t), with k_t = κ·k_n.
+                    let damping_t = -c_n * laws.sqrt_kappa * v_t;
                     let trial = -k_t * xi_trial + damping_t;
                     if trial.abs() <= cap {
                         (trial, damping_t, xi_trial, k_t)

@@ -171,11 +171,16 @@ impl State {
     /// the parameters and the a-priori stability of `params.dt_s`
     /// ([`crate::a_priori_stability`]).
     ///
+    /// A time step above half the integrator's limit is accepted but worth a warning:
+    /// [`crate::a_priori_stability`]`(..).warns()` says so, with the distribution of ω·dt
+    /// over the grains; every step that rebuilds the neighbour list reports the same for
+    /// the actual contacts ([`crate::StepReport::stability`]).
+    ///
     /// # Errors
     ///
     /// [`DemError::Param`] for a bad parameter or period, [`DemError::BadBody`] for a
-    /// grain too wide for the period or a bad upper mass, and [`DemError::Unstable`] when
-    /// the time step is above the integrator's limit.
+    /// polygon too wide for the period, too many polygons or a bad upper mass, and
+    /// [`DemError::Unstable`] when the time step is above the integrator's limit.
     pub fn new(params: &Params, setup: Setup) -> Result<Self, DemError> {
         params.validate()?;
         let period = setup.period_m;
@@ -207,6 +212,15 @@ impl State {
         }
         let rho_h = params.density_kg_m3 * params.thickness_m;
         let n_grains = setup.grains.len();
+        // Adjacency entries hold a pair index in 31 bits, and a shape has a handful of
+        // candidate pairs: 2^28 shapes (some 100 GB of polygons) is far beyond need.
+        let n_shapes = n_grains + setup.lower_face.len() + setup.upper_face.len();
+        if n_shapes >= 1 << 28 {
+            return Err(DemError::BadBody {
+                body: "setup".into(),
+                reason: format!("{n_shapes} polygons: at most 2^28 − 1 are supported"),
+            });
+        }
         let mut bodies = Vec::with_capacity(n_grains + 2);
         let mut shapes =
             Vec::with_capacity(n_grains + setup.lower_face.len() + setup.upper_face.len());
@@ -263,11 +277,21 @@ impl State {
         };
         bodies.push(block(BodyKind::LowerBlock));
         bodies.push(block(BodyKind::UpperBlock));
-        for (face, body) in [
-            (&setup.lower_face, n_grains),
-            (&setup.upper_face, n_grains + 1),
+        for (face, body, name) in [
+            (&setup.lower_face, n_grains, "lower"),
+            (&setup.upper_face, n_grains + 1, "upper"),
         ] {
-            for polygon in face {
+            for (i, polygon) in face.iter().enumerate() {
+                let bounds = polygon.bounding_box();
+                if bounds.max.x - bounds.min.x >= 0.5 * period {
+                    return Err(DemError::BadBody {
+                        body: format!("{name} face polygon {i}"),
+                        reason: format!(
+                            "width {} m is not less than half the period {period} m",
+                            bounds.max.x - bounds.min.x
+                        ),
+                    });
+                }
                 shapes.push(Shape::new(polygon.clone(), body));
             }
         }
@@ -603,7 +627,8 @@ impl Shape {
         Self {
             radius_m: local.equivalent_radius(),
             local,
-            body: u32::try_from(body).expect("fewer than 2^32 bodies"),
+            // State::new refuses 2^28 shapes or more, so the index fits.
+            body: body as u32,
             centre,
             bound_m,
         }

@@ -75,7 +75,8 @@ pub struct StepReport {
     pub upper_contact_force_n: Vec2,
     /// The number of contacts at the end of the step.
     pub contacts: usize,
-    /// The stability of the contacts found after a neighbour-list rebuild in this step.
+    /// The stability of the contacts found after a neighbour-list rebuild in this step
+    /// (see [`Stability::warns`]).
     pub stability: Option<Stability>,
 }
 
@@ -112,9 +113,10 @@ const VELOCITY_VERLET: [Stage; 4] = [
 ///
 /// # Errors
 ///
-/// [`DemError::Param`] for a bad parameter or input, [`DemError::Unstable`] when the
-/// contacts found at a rebuild make the time step unstable, [`DemError::NonFinite`] if
-/// the state blows up.
+/// [`DemError::Param`] for a bad parameter or input (the state is untouched),
+/// [`DemError::Unstable`] when the contacts found at a rebuild make the time step
+/// unstable, [`DemError::NonFinite`] if the state blows up. After either of the last two
+/// the state is part way through the step: restore a checkpoint to go on.
 pub fn step(params: &Params, state: &mut State, input: &StepInput) -> Result<StepReport, DemError> {
     params.validate()?;
     check_input(input)?;

@@ -274,3 +274,33 @@ fn the_papers_table_1_passes_the_stability_check_without_a_warning() {
         "{actual} vs {bound}"
     );
 }
+
+#[test]
+fn bad_setups_and_runaway_grains_are_errors_or_harmless() {
+    let params = Params::default();
+    // A face polygon as wide as the period cannot be told from its periodic image.
+    let mut setup = flat_setup(16, D, 9.0 * D, vec![square(4.0 * D, D, D)], 1.0);
+    setup
+        .upper_face
+        .push(crate::support::rectangle(0.0, 10.0 * D, 9.0 * D, D));
+    match State::new(&params, setup) {
+        Err(DemError::BadBody { body, reason }) => {
+            assert_eq!(body, "upper face polygon 16");
+            assert!(reason.contains("half the period"), "{reason}");
+        }
+        other => panic!("expected BadBody, got {other:?}"),
+    }
+    // A grain thrown a thousand kilometres up is followed without a grid as tall as its
+    // flight.
+    let mut state = State::new(
+        &params,
+        flat_setup(16, D, 9.0 * D, vec![square(4.0 * D, 4.0 * D, D)], 1.0),
+    )
+    .expect("setup");
+    state
+        .set_grain_velocity(0, Vec2::new(0.0, 1e12), 0.0)
+        .expect("grain");
+    run(&params, &mut state, &held(), 3);
+    assert!(state.grains()[0].position.y > 1e6);
+    assert_eq!(state.contacts().count(), 0);
+}
