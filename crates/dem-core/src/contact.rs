@@ -247,6 +247,16 @@ pub(crate) fn evaluate(pair: &mut Pair, frame: &Frame<'_>) -> Delta {
         &frame.bodies[sa.body as usize],
         &frame.bodies[sb.body as usize],
     );
+    let shift = (pair.image + bb.image - ba.image) as f64 * frame.period_m;
+    let (pa, pb) = (&frame.world[pair.a as usize], &frame.world[pair.b as usize]);
+    let offset = Vec2::new(shift, 0.0);
+    let separated = pair
+        .separating
+        .is_some_and(|axis| still_separates(axis, pa, pb, offset));
+    if separated && !pair.touching {
+        // Apart before and still apart: nothing to charge, nothing changes.
+        return Delta::default();
+    }
     let tau = frame.tau_s;
     let p = frame.pressure_pa;
     let mut d = Delta::default();
@@ -261,12 +271,6 @@ pub(crate) fn evaluate(pair: &mut Pair, frame: &Frame<'_>) -> Delta {
     }
     let spring_before = pair.spring_energy_j;
 
-    let shift = (pair.image + bb.image - ba.image) as f64 * frame.period_m;
-    let (pa, pb) = (&frame.world[pair.a as usize], &frame.world[pair.b as usize]);
-    let offset = Vec2::new(shift, 0.0);
-    let separated = pair
-        .separating
-        .is_some_and(|axis| still_separates(axis, pa, pb, offset));
     let contact = if separated {
         None
     } else {
@@ -289,7 +293,7 @@ pub(crate) fn evaluate(pair: &mut Pair, frame: &Frame<'_>) -> Delta {
             let chord = ov.chord_length;
             let arm_a = ov.chord_midpoint - ba.position;
             let arm_b = ov.chord_midpoint - (bb.position + Vec2::new(shift, 0.0));
-            let inv_lc = 0.5 * (1.0 / sa.radius_m + 1.0 / sb.radius_m);
+            let inv_lc = 0.5 * (sa.inv_radius_per_m + sb.inv_radius_per_m);
             let (elastic, k_n) = match laws.inv_reference_chord {
                 None => (laws.yh * ov.area * inv_lc, laws.yh * chord * inv_lc),
                 Some(inv_l0) => (

@@ -82,6 +82,8 @@ pub(crate) struct Shape {
     pub(crate) body: u32,
     /// √(A/π), paper Eq. 3's r.
     pub(crate) radius_m: f64,
+    /// 1/r, which the contact law needs per contact (1/m).
+    pub(crate) inv_radius_per_m: f64,
     /// The polygon's centroid in the body frame.
     pub(crate) centre: Vec2,
     /// The largest distance from `centre` to a vertex.
@@ -626,6 +628,7 @@ impl Shape {
             .fold(0.0, f64::max);
         Self {
             radius_m: local.equivalent_radius(),
+            inv_radius_per_m: 1.0 / local.equivalent_radius(),
             local,
             // State::new refuses 2^28 shapes or more, so the index fits.
             body: body as u32,
