@@ -1,0 +1,13 @@
+//! shearband: a tilted shear band of Voronoi grains between two soil blocks, whose pore
+//! water is heated by the grains' friction, pressurizes (IAPWS-IF97) and softens the
+//! band (`../shared/DESIGN.md`, the paper in `../shared/PAPER.md`).
+//!
+//! This crate is being built in pieces (issue 5): [`config`] holds the run's TOML
+//! configuration with the paper's Table 1 as its defaults, [`packing`] the grains and
+//! rough faces from a Voronoi tessellation, and [`water`] the undrained pore water that
+//! turns the engine's heat and pore volume into its pressure.
+#![warn(missing_docs)]
+
+pub mod config;
+pub mod packing;
+pub mod water;

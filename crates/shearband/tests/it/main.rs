@@ -1,0 +1,4 @@
+//! shearband integration tests.
+mod config;
+mod packing;
+mod water;
