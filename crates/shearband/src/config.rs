@@ -12,7 +12,7 @@
 //!             # tangential_law, sliding_regularization_m_s
 //! [water]     # p0_Pa, T0_K, heating, pore_force, close
 //! [loading]   # load_Pa, slope_deg, tilt_rate_deg_s, gravity_m_s2, ramp_s,
-//!             # settle_kinetic_J_per_grain, settle_max_s
+//!             # settle_kinetic_J_per_grain, settle_max_s, settle_damping_per_s
 //! [time]      # dt_s, integrator, t_max_s, runaway_speed_m_s
 //! [output]    # sample_every_steps, frame_every_steps, checkpoint_every_steps,
 //!             # checkpoint_every_deg
@@ -66,8 +66,8 @@ pub enum Preparation {
     /// As the paper: the grains fall and are loaded with the contact friction μ on.
     #[default]
     Paper,
-    /// A dense packing: the deposit and the loading run with μ = 0, so the grains slide
-    /// into a denser packing; μ is switched on for the tilt.
+    /// A dense packing: the deposit runs with μ = 0, so the grains slide into a denser
+    /// packing; μ is restored before the loading (the protocol).
     Dense,
 }
 
@@ -275,8 +275,11 @@ pub struct LoadingConfig {
     #[serde(rename = "settle_kinetic_J_per_grain")]
     pub settle_kinetic_j_per_grain: f64,
     /// The cap on each settling phase (s), greater than 0: a phase not settled by then
-    /// is an error. Default 0.5.
+    /// ends anyway, with a warning in the run's log. Default 0.5.
     pub settle_max_s: f64,
+    /// The global viscous damping rate during the deposit and the loading (1/s), at
+    /// least 0: a numerical device to reach rest, off from the tilt on. Default 400.
+    pub settle_damping_per_s: f64,
 }
 
 impl Default for LoadingConfig {
@@ -289,6 +292,7 @@ impl Default for LoadingConfig {
             ramp_s: 0.01,
             settle_kinetic_j_per_grain: 1e-12,
             settle_max_s: 0.5,
+            settle_damping_per_s: 400.0,
         }
     }
 }
@@ -762,6 +766,12 @@ impl Config {
             l.settle_max_s,
             l.settle_max_s > 0.0,
             positive,
+        );
+        c.real(
+            "loading.settle_damping_per_s",
+            l.settle_damping_per_s,
+            l.settle_damping_per_s >= 0.0,
+            non_negative,
         );
 
         let t = &self.time;

@@ -4,10 +4,12 @@
 //!
 //! This crate is being built in pieces (issue 5): [`config`] holds the run's TOML
 //! configuration with the paper's Table 1 as its defaults, [`packing`] the grains and
-//! rough faces from a Voronoi tessellation, and [`water`] the undrained pore water that
-//! turns the engine's heat and pore volume into its pressure.
+//! rough faces from a Voronoi tessellation, [`water`] the undrained pore water that
+//! turns the engine's heat and pore volume into its pressure, and [`run`] the protocol
+//! that drives them step by step.
 #![warn(missing_docs)]
 
 pub mod config;
 pub mod packing;
+pub mod run;
 pub mod water;

@@ -1,4 +1,5 @@
 //! shearband integration tests.
 mod config;
 mod packing;
+mod run;
 mod water;

@@ -1,0 +1,672 @@
+//! The protocol of a run (DESIGN.md, Protocol), one step at a time: deposit the grains
+//! under gravity with the upper block held above them, lower the block and ramp its
+//! weight to the load, close the water, tilt gravity, shear until the block runs away or
+//! the time is up; every step after the close, the engine's heat and pore volume go to
+//! the water and its excess pressure comes back.
+
+use dem_core::{BodyKind, DemError, Params, State, StepInput, StepReport, UpperDrive, step};
+use polyclip::Vec2;
+
+use crate::config::{Closing, Config, ConfigErrors, Preparation};
+use crate::packing::{self, PackingError};
+use crate::water::{Grains, PoreWater, WaterError};
+
+/// The phases of a run, in order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Phase {
+    /// The grains fall under gravity at zero slope; the upper block is held above them.
+    Deposit,
+    /// The block is lowered onto the grains (its x held), its weight ramped to the load,
+    /// and the band
+    /// left to come to rest under it.
+    Load,
+    /// Gravity turns to the slope, at the configured rate.
+    Tilt,
+    /// At the slope, until the block runs away or the time is up.
+    Shear,
+}
+
+impl Phase {
+    /// The phase's name in the time series.
+    #[must_use]
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Deposit => "deposit",
+            Self::Load => "load",
+            Self::Tilt => "tilt",
+            Self::Shear => "shear",
+        }
+    }
+}
+
+/// What can stop a run.
+#[derive(Debug, thiserror::Error)]
+pub enum RunError {
+    /// The configuration is invalid.
+    #[error("invalid configuration:\n{0}")]
+    Config(#[from] ConfigErrors),
+    /// The packing could not be built.
+    #[error("the packing: {0}")]
+    Packing(#[from] PackingError),
+    /// The engine refused the setup or a step.
+    #[error("step {step} (t = {t_s} s): {source}")]
+    Engine {
+        /// The step.
+        step: u64,
+        /// The time (s).
+        t_s: f64,
+        /// The engine's error.
+        source: DemError,
+    },
+    /// The water could not follow.
+    #[error("step {step} (t = {t_s} s): the pore water: {source}")]
+    Water {
+        /// The step.
+        step: u64,
+        /// The time (s).
+        t_s: f64,
+        /// The water's error.
+        source: WaterError,
+    },
+    /// The ledger's residual left its bound: the integration is no longer to be trusted.
+    #[error(
+        "step {step} (t = {t_s} s): the energy ledger's residual {residual_j:e} J exceeds \
+         its bound {bound_j:e} J (1e-3 of Σ|W| = {work_j:e} J plus a floor)"
+    )]
+    Ledger {
+        /// The step.
+        step: u64,
+        /// The time (s).
+        t_s: f64,
+        /// The residual (J).
+        residual_j: f64,
+        /// Its bound (J).
+        bound_j: f64,
+        /// Σ|W| (J).
+        work_j: f64,
+    },
+    /// A grain left the band (above the upper block's back or below the lower's).
+    #[error("step {step} (t = {t_s} s): grain {grain} left the band at y = {y_m} m")]
+    Escaped {
+        /// The step.
+        step: u64,
+        /// The time (s).
+        t_s: f64,
+        /// The grain.
+        grain: usize,
+        /// Its height (m).
+        y_m: f64,
+    },
+}
+
+/// A phase's end, as the run logs it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Event {
+    /// The time (s).
+    pub t_s: f64,
+    /// The phase that ended.
+    pub phase: Phase,
+    /// Why it ended.
+    pub reason: String,
+}
+
+/// One row of the time series: the run's state after a step (DESIGN.md, Outputs).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sample {
+    /// Time since the start (s).
+    pub t_s: f64,
+    /// The phase.
+    pub phase: Phase,
+    /// The slope (degrees).
+    pub slope_deg: f64,
+    /// Contacts per grain (a grain–grain contact counts for both grains).
+    pub coordination: f64,
+    /// The share of contacts at the Coulomb cap.
+    pub sliding_fraction: f64,
+    /// The upper block's position (m) and velocity (m/s), x along the slope, unwrapped.
+    pub block_x_m: f64,
+    /// See `block_x_m`.
+    pub block_y_m: f64,
+    /// See `block_x_m`.
+    pub block_vx_m_s: f64,
+    /// See `block_x_m`.
+    pub block_vy_m_s: f64,
+    /// The block's acceleration along the slope over the last step (m/s²).
+    pub block_ax_m_s2: f64,
+    /// The tangential force of the grains on the block over L·h (Pa), resisting the
+    /// slide when positive.
+    pub shear_stress_pa: f64,
+    /// The normal force of the grains on the block over L·h (Pa): the effective stress.
+    pub normal_stress_eff_pa: f64,
+    /// τ/σ′, `None` when σ′ ≤ 0.
+    pub friction_apparent: Option<f64>,
+    /// The water's pressure (Pa), temperature (K), specific volume (m³/kg), internal
+    /// energy (J/kg), quality (`None` single-phase) and IF97 region; p0, T0 and region 1
+    /// while drained.
+    pub p_pa: f64,
+    /// See `p_pa`.
+    pub t_k: f64,
+    /// The grains' temperature (K).
+    pub t_grain_k: f64,
+    /// See `p_pa`; `None` while drained.
+    pub v_m3_kg: Option<f64>,
+    /// See `p_pa`; `None` while drained.
+    pub u_j_kg: Option<f64>,
+    /// See `p_pa`.
+    pub quality: Option<f64>,
+    /// See `p_pa`.
+    pub region: u8,
+    /// The water's mass (kg), `None` while drained.
+    pub water_mass_kg: Option<f64>,
+    /// The pore volume h·(pore area) (m³).
+    pub pore_volume_m3: f64,
+    /// The pore area over the band's area (pores plus grains).
+    pub porosity: f64,
+    /// The heat of the contacts since the water closed (J), and the water's share.
+    pub heat_total_j: f64,
+    /// See `heat_total_j`.
+    pub heat_water_j: f64,
+    /// Ledger terms since the start (J).
+    pub e_kinetic_j: f64,
+    /// See `e_kinetic_j`.
+    pub e_spring_j: f64,
+    /// See `e_kinetic_j`.
+    pub w_gravity_j: f64,
+    /// See `e_kinetic_j`.
+    pub w_normal_j: f64,
+    /// See `e_kinetic_j`.
+    pub w_pressure_j: f64,
+    /// See `e_kinetic_j`.
+    pub w_load_j: f64,
+    /// See `e_kinetic_j`.
+    pub ledger_residual_j: f64,
+}
+
+/// A run in progress.
+#[derive(Debug)]
+pub struct Run {
+    config: Config,
+    params: Params,
+    state: State,
+    phase: Phase,
+    phase_start_s: f64,
+    /// The normal load σ·L·h (N).
+    load_n: f64,
+    slope_rad: f64,
+    water: Option<PoreWater>,
+    grains: Grains,
+    heat_total_j: f64,
+    heat_water_j: f64,
+    last_report: Option<StepReport>,
+    block_ax_m_s2: f64,
+    tilt_start_s: Option<f64>,
+    runaway_s: Option<f64>,
+    /// Since when the kinetic energy has stayed below the settling threshold.
+    quiet_since_s: Option<f64>,
+    finished: bool,
+    events: Vec<Event>,
+    warnings: Vec<String>,
+    grain_area_m2: f64,
+}
+
+impl Run {
+    /// Validates `config`, builds the packing and the engine's state.
+    ///
+    /// # Errors
+    ///
+    /// [`RunError::Config`] with every invalid field, [`RunError::Packing`], or
+    /// [`RunError::Engine`] when the engine refuses the setup (a time step above the
+    /// packing's stability bound among them).
+    pub fn new(config: &Config) -> Result<Self, RunError> {
+        config.validate()?;
+        let mut params = config.engine_params();
+        let built = packing::build(&config.tessellation_config(), config.packing.shrink)?;
+        let mut setup = built.setup;
+        let load_n = config.loading.load_pa * setup.period_m * config.packing.thickness_m;
+        setup.upper_mass_kg = load_n / config.loading.gravity_m_s2;
+        let grain_area_m2: f64 = setup.grains.iter().map(polyclip::ConvexPolygon::area).sum();
+        let grain_mass_kg =
+            config.material.density_kg_m3 * config.packing.thickness_m * grain_area_m2;
+        if config.packing.preparation == Preparation::Dense {
+            params.friction = 0.0;
+        }
+        params.global_damping_per_s = config.loading.settle_damping_per_s;
+        let state = State::new(&params, setup).map_err(|source| RunError::Engine {
+            step: 0,
+            t_s: 0.0,
+            source,
+        })?;
+        let mut warnings = Vec::new();
+        let stability = dem_core::a_priori_stability(&params, &state);
+        if stability.warns() {
+            warnings.push(format!(
+                "ω·dt reaches {:.3} at grain {}, above half the limit {}",
+                stability.omega_dt_max, stability.grain, stability.limit
+            ));
+        }
+        Ok(Self {
+            config: config.clone(),
+            params,
+            state,
+            phase: Phase::Deposit,
+            phase_start_s: 0.0,
+            load_n,
+            slope_rad: 0.0,
+            water: None,
+            grains: Grains {
+                mass_kg: grain_mass_kg,
+                heat_capacity_j_kgk: config.material.grain_heat_capacity_j_kgk,
+                temperature_k: config.water.t0_k,
+            },
+            heat_total_j: 0.0,
+            heat_water_j: 0.0,
+            last_report: None,
+            block_ax_m_s2: 0.0,
+            tilt_start_s: None,
+            runaway_s: None,
+            quiet_since_s: None,
+            finished: false,
+            events: Vec::new(),
+            warnings,
+            grain_area_m2,
+        })
+    }
+
+    /// The engine's state.
+    #[must_use]
+    pub fn state(&self) -> &State {
+        &self.state
+    }
+
+    /// The current phase.
+    #[must_use]
+    pub fn phase(&self) -> Phase {
+        self.phase
+    }
+
+    /// The pore water, once closed.
+    #[must_use]
+    pub fn water(&self) -> Option<&PoreWater> {
+        self.water.as_ref()
+    }
+
+    /// The phases' ends so far.
+    #[must_use]
+    pub fn events(&self) -> &[Event] {
+        &self.events
+    }
+
+    /// Warnings so far (a settling phase cut off by its cap, a time step near the
+    /// stability limit).
+    #[must_use]
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
+    }
+
+    /// Whether the run has ended (runaway or the time is up).
+    #[must_use]
+    pub fn is_finished(&self) -> bool {
+        self.finished
+    }
+
+    /// The time from the start of the tilt to the runaway (s), if the block ran away.
+    #[must_use]
+    pub fn runaway_after_tilt_s(&self) -> Option<f64> {
+        Some(self.runaway_s? - self.tilt_start_s?)
+    }
+
+    /// The upper block's drive in the current phase.
+    fn drive(&self) -> UpperDrive {
+        match self.phase {
+            Phase::Deposit => UpperDrive::Driven {
+                velocity_m_s: Vec2::ZERO,
+            },
+            Phase::Load => {
+                let elapsed = self.state.time_s() - self.phase_start_s;
+                let ramp = self.config.loading.ramp_s;
+                let fraction = if ramp > 0.0 {
+                    (elapsed / ramp).min(1.0)
+                } else {
+                    1.0
+                };
+                // Its x held while it settles onto the band: a free block creeps sideways
+                // on the unsheared band for a long time before it rests.
+                UpperDrive::Sheared {
+                    velocity_x_m_s: 0.0,
+                    normal_load_n: -fraction * self.load_n,
+                }
+            }
+            // The block's weight tilts with gravity: σ·cos δ normal, σ·sin δ along.
+            Phase::Tilt | Phase::Shear => {
+                let (sin, cos) = self.slope_rad.sin_cos();
+                UpperDrive::Free {
+                    load_n: Vec2::new(sin, -cos) * self.load_n,
+                }
+            }
+        }
+    }
+
+    /// The kinetic energy per grain, the settling criterion (the block's included once
+    /// it rests on the band).
+    fn kinetic_per_grain(&self) -> f64 {
+        let n = self.state.grain_count().max(1) as f64;
+        let block = if self.phase == Phase::Load {
+            self.state.upper_block().kinetic_energy()
+        } else {
+            0.0
+        };
+        (self.state.grain_kinetic_energy() + block) / n
+    }
+
+    fn end_phase(&mut self, reason: String) {
+        self.quiet_since_s = None;
+        self.events.push(Event {
+            t_s: self.state.time_s(),
+            phase: self.phase,
+            reason,
+        });
+        self.phase_start_s = self.state.time_s();
+    }
+
+    /// Closes the water at the current pore volume.
+    fn close_water(&mut self) -> Result<(), RunError> {
+        let volume = self.config.packing.thickness_m * self.state.pore_area_m2();
+        let water = PoreWater::close(volume, self.config.water.p0_pa, self.config.water.t0_k)
+            .map_err(|source| self.water_error(source))?;
+        self.water = Some(water);
+        Ok(())
+    }
+
+    fn water_error(&self, source: WaterError) -> RunError {
+        RunError::Water {
+            step: self.state.steps(),
+            t_s: self.state.time_s(),
+            source,
+        }
+    }
+
+    /// Advances the run by one step, moving on to the next phase when the current one
+    /// ends.
+    ///
+    /// # Errors
+    ///
+    /// [`RunError`] for anything that stops the run: the engine's refusal or blow-up,
+    /// the water's failure, the ledger out of bounds, a grain leaving the band.
+    pub fn step(&mut self) -> Result<(), RunError> {
+        if self.finished {
+            return Ok(());
+        }
+        let input = StepInput {
+            excess_pressure_pa: self
+                .water
+                .as_ref()
+                .map_or(0.0, PoreWater::excess_pressure_pa),
+            upper: self.drive(),
+        };
+        let vx_before = self.state.upper_block().velocity.x;
+        let report =
+            step(&self.params, &mut self.state, &input).map_err(|source| RunError::Engine {
+                step: self.state.steps(),
+                t_s: self.state.time_s(),
+                source,
+            })?;
+        self.block_ax_m_s2 = (self.state.upper_block().velocity.x - vx_before) / self.params.dt_s;
+        self.couple(&report)?;
+        self.last_report = Some(report);
+        self.check()?;
+        self.advance_phase()
+    }
+
+    /// The water's step: the heat split, the first law, the new pressure.
+    fn couple(&mut self, report: &StepReport) -> Result<(), RunError> {
+        let Some(water) = self.water.as_mut() else {
+            return Ok(());
+        };
+        // The step's heat is the dissipative forces' work, slightly negative at times (the
+        // slip heat absorbs the spring energy a changing stiffness makes): all of it is
+        // split, so the books stay exact. Unheated, it is discarded.
+        let heat = if self.config.water.heating {
+            report.heat_j
+        } else {
+            0.0
+        };
+        let to_water = self.grains.split_heat(water, heat);
+        let volume = self.config.packing.thickness_m * report.pore_area_m2;
+        let result = water.advance(to_water, volume);
+        if let Err(source) = result {
+            return Err(self.water_error(source));
+        }
+        self.heat_total_j += heat;
+        self.heat_water_j += to_water;
+        Ok(())
+    }
+
+    /// The run's own checks after a step: the ledger within its bound, the grains
+    /// between the blocks' backs.
+    fn check(&self) -> Result<(), RunError> {
+        let ledger = self.state.ledger();
+        let residual = self.state.energy_residual();
+        let work = ledger.work_scale_j();
+        // The floor: a millionth of the load's work over a cell size, so that the first
+        // steps, with almost no work done, do not trip the bound.
+        let floor = 1e-6 * self.load_n * self.config.packing.cell_size_m;
+        let bound = 1e-3 * work + floor;
+        if residual.abs() > bound {
+            return Err(RunError::Ledger {
+                step: self.state.steps(),
+                t_s: self.state.time_s(),
+                residual_j: residual,
+                bound_j: bound,
+                work_j: work,
+            });
+        }
+        let setup_height =
+            self.config.packing.cell_size_m * (self.config.packing.layers + 2) as f64;
+        let top = setup_height + self.state.upper_block().position.y;
+        for (i, grain) in self.state.grains().iter().enumerate() {
+            let y = grain.position.y;
+            if !(0.0 <= y && y <= top) {
+                return Err(RunError::Escaped {
+                    step: self.state.steps(),
+                    t_s: self.state.time_s(),
+                    grain: i,
+                    y_m: y,
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Moves to the next phase when the current one has ended.
+    fn advance_phase(&mut self) -> Result<(), RunError> {
+        let now = self.state.time_s();
+        let elapsed = now - self.phase_start_s;
+        let loading = &self.config.loading;
+        match self.phase {
+            Phase::Deposit | Phase::Load => {
+                // A settling phase lasts at least the fall over a cell, √(2d/g) (the
+                // grains start at rest, with no kinetic energy to test), and for the
+                // loading the ramp.
+                let fall = (2.0 * self.config.packing.cell_size_m / loading.gravity_m_s2).sqrt();
+                let minimum = if self.phase == Phase::Load {
+                    fall.max(loading.ramp_s)
+                } else {
+                    fall
+                };
+                // Settled: the kinetic energy below the threshold at every step for a
+                // window as long as that fall (about the loaded block's bounce period), so
+                // that a turning point of a bounce, where it passes zero, does not count.
+                let quiet = self.kinetic_per_grain() < loading.settle_kinetic_j_per_grain;
+                if !quiet {
+                    self.quiet_since_s = None;
+                } else if self.quiet_since_s.is_none() {
+                    self.quiet_since_s = Some(now);
+                }
+                if elapsed < minimum {
+                    return Ok(());
+                }
+                let settled = self.quiet_since_s.is_some_and(|since| now - since >= fall);
+                let capped = elapsed >= loading.settle_max_s;
+                if !(settled || capped) {
+                    return Ok(());
+                }
+                let reason = if settled {
+                    format!(
+                        "kinetic energy per grain {:.3e} J below {:.1e} J",
+                        self.kinetic_per_grain(),
+                        loading.settle_kinetic_j_per_grain
+                    )
+                } else {
+                    let w = format!(
+                        "{} not settled after {} s (kinetic energy per grain {:.3e} J)",
+                        self.phase.name(),
+                        loading.settle_max_s,
+                        self.kinetic_per_grain()
+                    );
+                    self.warnings.push(w.clone());
+                    w
+                };
+                self.end_phase(reason);
+                if self.phase == Phase::Deposit {
+                    self.phase = Phase::Load;
+                    self.params.friction = self.config.material.friction;
+                } else {
+                    if self.config.water.close == Closing::BeforeTilt {
+                        self.close_water()?;
+                    }
+                    self.phase = Phase::Tilt;
+                    self.params.global_damping_per_s = 0.0;
+                    self.tilt_start_s = Some(now);
+                }
+            }
+            Phase::Tilt => {
+                let target = self.config.slope_rad();
+                let rate = self.config.tilt_rate_rad_s();
+                self.slope_rad = if rate > 0.0 {
+                    (self.slope_rad + rate * self.params.dt_s).min(target)
+                } else {
+                    target
+                };
+                self.params.slope_rad = self.slope_rad;
+                if self.slope_rad >= target {
+                    self.end_phase(format!("slope {:.3}° reached", self.slope_rad.to_degrees()));
+                    if self.water.is_none() {
+                        self.close_water()?;
+                    }
+                    self.phase = Phase::Shear;
+                }
+                self.check_runaway(now);
+            }
+            Phase::Shear => self.check_runaway(now),
+        }
+        Ok(())
+    }
+
+    /// Ends the run at the block's runaway or when the shearing time is up.
+    fn check_runaway(&mut self, now: f64) {
+        let speed = self.state.upper_block().velocity.x;
+        let since = now - self.tilt_start_s.unwrap_or(now);
+        if speed > self.config.time.runaway_speed_m_s {
+            self.runaway_s = Some(now);
+            self.end_phase(format!("runaway: block speed {speed:.3} m/s"));
+            self.finished = true;
+        } else if since >= self.config.time.t_max_s {
+            self.end_phase(format!("time up after {since:.6} s"));
+            self.finished = true;
+        }
+    }
+
+    /// The time-series row for the state after the last step.
+    #[must_use]
+    pub fn sample(&self) -> Sample {
+        let state = &self.state;
+        let params = &self.params;
+        let block = state.upper_block();
+        let period = state.period_m();
+        let area = period * self.config.packing.thickness_m;
+        let force = self
+            .last_report
+            .as_ref()
+            .map_or(Vec2::ZERO, |r| r.upper_contact_force_n);
+        let (shear, normal) = (-force.x / area, force.y / area);
+        let (mut per_grain, mut contacts, mut sliding) = (0usize, 0usize, 0usize);
+        for c in state.contacts() {
+            contacts += 1;
+            let grains = c
+                .bodies
+                .iter()
+                .filter(|&&b| state.bodies()[b].kind == BodyKind::Grain)
+                .count();
+            per_grain += grains;
+            if c.tangential_force_n.abs() >= params.friction * c.elastic_force_n * (1.0 - 1e-9)
+                && params.friction > 0.0
+            {
+                sliding += 1;
+            }
+        }
+        let n = state.grain_count().max(1) as f64;
+        let pore = state.pore_area_m2();
+        let ledger = state.ledger();
+        let (p, t, v, u, x, region, mass) = match &self.water {
+            Some(w) => {
+                let s = w.state();
+                (
+                    s.p(),
+                    s.t(),
+                    Some(s.v()),
+                    Some(s.u()),
+                    s.x(),
+                    s.region().number(),
+                    Some(w.mass_kg()),
+                )
+            }
+            None => (
+                self.config.water.p0_pa,
+                self.config.water.t0_k,
+                None,
+                None,
+                None,
+                1,
+                None,
+            ),
+        };
+        Sample {
+            t_s: state.time_s(),
+            phase: self.phase,
+            slope_deg: self.slope_rad.to_degrees(),
+            coordination: per_grain as f64 / n,
+            sliding_fraction: if contacts > 0 {
+                sliding as f64 / contacts as f64
+            } else {
+                0.0
+            },
+            block_x_m: block.unwrapped_position(period).x,
+            block_y_m: block.position.y,
+            block_vx_m_s: block.velocity.x,
+            block_vy_m_s: block.velocity.y,
+            block_ax_m_s2: self.block_ax_m_s2,
+            shear_stress_pa: shear,
+            normal_stress_eff_pa: normal,
+            friction_apparent: (normal > 0.0).then(|| shear / normal),
+            p_pa: p,
+            t_k: t,
+            t_grain_k: self.grains.temperature_k,
+            v_m3_kg: v,
+            u_j_kg: u,
+            quality: x,
+            region,
+            water_mass_kg: mass,
+            pore_volume_m3: pore * self.config.packing.thickness_m,
+            porosity: pore / (pore + self.grain_area_m2),
+            heat_total_j: self.heat_total_j,
+            heat_water_j: self.heat_water_j,
+            e_kinetic_j: state.kinetic_energy(),
+            e_spring_j: ledger.spring_energy_j,
+            w_gravity_j: ledger.gravity_work_j,
+            w_normal_j: ledger.normal_work_j,
+            w_pressure_j: ledger.pressure_work_j,
+            w_load_j: ledger.load_work_j,
+            ledger_residual_j: state.energy_residual(),
+        }
+    }
+}

@@ -1,0 +1,114 @@
+//! The protocol on a small band (4 layers × 12 columns): the phases in order, the books
+//! closed, and the controls of the issue — no slope, no heating.
+
+use iapws97::State;
+use shearband::config::Config;
+use shearband::run::{Phase, Run, Sample};
+
+/// A 4 × 12 band with the given overrides, run to its end; the samples at the end of the
+/// loading and at the end, and the run.
+fn small_run(overrides: &[&str]) -> (Sample, Sample, Run) {
+    let mut config = Config::default();
+    for set in [
+        "packing.layers=4",
+        "packing.columns=12",
+        "time.t_max_s=0.01",
+    ]
+    .iter()
+    .chain(overrides)
+    {
+        config.set(set).expect("override");
+    }
+    let mut run = Run::new(&config).expect("run");
+    let mut loaded = None;
+    while !run.is_finished() {
+        let before = run.sample();
+        run.step().expect("step");
+        if before.phase == Phase::Load && run.phase() != Phase::Load {
+            loaded = Some(before);
+        }
+    }
+    (loaded.expect("the loading ended"), run.sample(), run)
+}
+
+#[test]
+fn a_run_goes_through_the_phases_with_the_books_closed() {
+    let (loaded, end, run) = small_run(&[]);
+    let phases: Vec<Phase> = run.events().iter().map(|e| e.phase).collect();
+    assert_eq!(
+        phases,
+        [Phase::Deposit, Phase::Load, Phase::Tilt, Phase::Shear]
+    );
+    assert!(run.warnings().is_empty(), "{:?}", run.warnings());
+    // At the end of the loading the grains carry the load: σ′ = 4 MPa.
+    assert!(
+        (loaded.normal_stress_eff_pa / 4e6 - 1.0).abs() < 0.01,
+        "{}",
+        loaded.normal_stress_eff_pa
+    );
+    assert!(loaded.coordination > 2.0, "{}", loaded.coordination);
+    // The water closed at the loaded pore volume with the mass V/v(p0, T0)…
+    let water = run.water().expect("closed");
+    let v0 = State::from_pt(1e5, 293.15).expect("state").v();
+    let closed_volume = loaded.pore_volume_m3;
+    assert!((water.mass_kg() - closed_volume / v0).abs() < 1e-9 * water.mass_kg());
+    // …and its first law holds over the run: U − U₀ = Q_w + W_p.
+    let u0 = water.mass_kg() * State::from_pt(1e5, 293.15).expect("state").u();
+    let balance = water.internal_energy_j() - u0 - water.heat_j() - water.pressure_work_j();
+    assert!(
+        balance.abs() <= 1e-12 * water.internal_energy_j().abs(),
+        "{balance}"
+    );
+    assert!(
+        (water.state().u() * water.mass_kg() - water.internal_energy_j()).abs()
+            <= 1e-9 * water.internal_energy_j().abs()
+    );
+    // The heat went to water and grains by their heat capacities, and the ledger closed
+    // (the run stops itself otherwise).
+    assert!(
+        end.heat_total_j > 0.0 && end.heat_water_j > 0.0 && end.heat_water_j < end.heat_total_j
+    );
+    assert!(end.t_grain_k > 293.15);
+    assert!(end.ledger_residual_j.abs() < 1e-3 * run.state().ledger().work_scale_j());
+    assert!(
+        end.block_vx_m_s > 0.0,
+        "the block slides down the 30° slope"
+    );
+}
+
+#[test]
+fn with_no_slope_nothing_slides_and_nothing_heats() {
+    let (loaded, end, _) = small_run(&["loading.slope_deg=0"]);
+    // Released at the tilt (its x was held while loading), the block relaxes the little
+    // shear the loading left in the band, elastically: by a fraction of an overlap depth
+    // (about 1.5e-5 m at 4 MPa), and comes to rest. Nothing slides on.
+    let moved = (end.block_x_m - loaded.block_x_m).abs();
+    assert!(moved < 3e-6, "{} → {}", loaded.block_x_m, end.block_x_m);
+    assert!(end.block_vx_m_s.abs() < 1e-3, "{} m/s", end.block_vx_m_s);
+    eprintln!(
+        "moved {moved:e} m, v {} m/s, sliding {}, heat {} J, p {} Pa, T {} K",
+        end.block_vx_m_s, end.sliding_fraction, end.heat_total_j, end.p_pa, end.t_k
+    );
+    // The relaxation dissipates what it releases: below a thousandth of the load's work
+    // over an overlap depth (48 N × 1.5e-5 m for this band), where the 30° slope gives
+    // some 1e-3 J in the same 10 ms.
+    let load_n = 4e6 * 0.012 * 1e-3;
+    assert!(
+        end.heat_total_j.abs() < 1e-3 * load_n * 1.5e-5,
+        "{} J",
+        end.heat_total_j
+    );
+    assert!((end.p_pa - 1e5).abs() < 1e3, "{} Pa", end.p_pa);
+    assert!((end.t_k - 293.15).abs() < 1e-4, "{} K", end.t_k);
+    assert_eq!(end.region, 1);
+}
+
+#[test]
+fn without_heating_the_grains_stay_cold_and_the_water_moves_only_mechanically() {
+    let (_, end, run) = small_run(&["water.heating=false"]);
+    assert_eq!(end.heat_total_j, 0.0);
+    assert_eq!(end.t_grain_k, 293.15);
+    let water = run.water().expect("closed");
+    assert_eq!(water.heat_j(), 0.0);
+    assert!(water.pressure_work_j() != 0.0);
+}
