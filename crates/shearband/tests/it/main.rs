@@ -1,4 +1,5 @@
 //! shearband integration tests.
+mod cli;
 mod config;
 mod packing;
 mod run;

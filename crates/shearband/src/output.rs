@@ -1,0 +1,301 @@
+//! A run's files (DESIGN.md, Outputs): the time series, streamed and flushed row by row,
+//! and the finished files, written atomically (a temporary file renamed into place, so a
+//! killed run never leaves a torn file).
+
+use std::fs;
+use std::io::{self, Write};
+use std::path::Path;
+
+use serde::Serialize;
+
+use crate::config::Config;
+use crate::run::{Phase, Run, Sample};
+
+/// The time series' columns, in order, units in the names (issue 5).
+pub const TIMESERIES_COLUMNS: [&str; 32] = [
+    "t_s",
+    "phase",
+    "slope_deg",
+    "coordination",
+    "sliding_fraction",
+    "block_x_m",
+    "block_y_m",
+    "block_vx_m_s",
+    "block_vy_m_s",
+    "block_ax_m_s2",
+    "shear_stress_Pa",
+    "normal_stress_eff_Pa",
+    "friction_apparent",
+    "p_Pa",
+    "T_K",
+    "T_grain_K",
+    "v_m3kg",
+    "u_Jkg",
+    "quality",
+    "region",
+    "water_mass_kg",
+    "pore_volume_m3",
+    "porosity",
+    "heat_total_J",
+    "heat_water_J",
+    "e_kinetic_J",
+    "e_spring_J",
+    "w_gravity_J",
+    "w_normal_J",
+    "w_pressure_J",
+    "w_load_J",
+    "ledger_residual_J",
+];
+
+/// Writes `bytes` to `path` atomically: into a temporary file beside it, flushed to disk,
+/// then renamed over `path`.
+///
+/// # Errors
+///
+/// The file system's error.
+pub fn write_atomically(path: &Path, bytes: &[u8]) -> io::Result<()> {
+    let name = path
+        .file_name()
+        .map_or_else(|| "out".into(), |n| n.to_string_lossy().into_owned());
+    let temporary = path.with_file_name(format!(".{name}.tmp"));
+    {
+        let mut file = fs::File::create(&temporary)?;
+        file.write_all(bytes)?;
+        file.sync_all()?;
+    }
+    fs::rename(&temporary, path)
+}
+
+/// The time series, one row per sample, flushed as it goes.
+#[derive(Debug)]
+pub struct TimeSeries<W: Write> {
+    out: W,
+}
+
+impl<W: Write> TimeSeries<W> {
+    /// Starts a time series on `out` with its header.
+    ///
+    /// # Errors
+    ///
+    /// The writer's error.
+    pub fn new(mut out: W) -> io::Result<Self> {
+        writeln!(out, "{}", TIMESERIES_COLUMNS.join(","))?;
+        out.flush()?;
+        Ok(Self { out })
+    }
+
+    /// Appends `sample` as a row (numbers in their shortest round-trip form, empty where
+    /// undefined) and flushes.
+    ///
+    /// # Errors
+    ///
+    /// The writer's error.
+    pub fn write(&mut self, sample: &Sample) -> io::Result<()> {
+        writeln!(self.out, "{}", row(sample).join(","))?;
+        self.out.flush()
+    }
+}
+
+/// A number as the shorter of its plain and exponent forms, both the shortest that read
+/// back to the same `f64`; `0` for either zero.
+#[must_use]
+pub fn number(x: f64) -> String {
+    if x == 0.0 {
+        return "0".to_owned();
+    }
+    let (plain, exponent) = (x.to_string(), format!("{x:e}"));
+    if exponent.len() < plain.len() {
+        exponent
+    } else {
+        plain
+    }
+}
+
+/// The fields of one row, in the order of [`TIMESERIES_COLUMNS`].
+#[must_use]
+pub fn row(s: &Sample) -> Vec<String> {
+    let opt = |v: Option<f64>| v.map_or_else(String::new, number);
+    vec![
+        number(s.t_s),
+        s.phase.name().to_owned(),
+        number(s.slope_deg),
+        number(s.coordination),
+        number(s.sliding_fraction),
+        number(s.block_x_m),
+        number(s.block_y_m),
+        number(s.block_vx_m_s),
+        number(s.block_vy_m_s),
+        number(s.block_ax_m_s2),
+        number(s.shear_stress_pa),
+        number(s.normal_stress_eff_pa),
+        opt(s.friction_apparent),
+        number(s.p_pa),
+        number(s.t_k),
+        number(s.t_grain_k),
+        opt(s.v_m3_kg),
+        opt(s.u_j_kg),
+        opt(s.quality),
+        s.region.to_string(),
+        opt(s.water_mass_kg),
+        number(s.pore_volume_m3),
+        number(s.porosity),
+        number(s.heat_total_j),
+        number(s.heat_water_j),
+        number(s.e_kinetic_j),
+        number(s.e_spring_j),
+        number(s.w_gravity_j),
+        number(s.w_normal_j),
+        number(s.w_pressure_j),
+        number(s.w_load_j),
+        number(s.ledger_residual_j),
+    ]
+}
+
+/// The headline numbers of a run, gathered sample by sample.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct Summary {
+    /// The time the tilt started (s).
+    pub t_tilt_s: Option<f64>,
+    /// The largest rise of the water's temperature over T0 once closed (K; negative if
+    /// it only cooled, as a cavitating band does).
+    #[serde(rename = "dT_max_K")]
+    pub dt_max_k: Option<f64>,
+    /// The largest and smallest water pressure once closed (Pa).
+    #[serde(rename = "p_max_Pa")]
+    pub p_max_pa: Option<f64>,
+    /// See `p_max_pa`.
+    #[serde(rename = "p_min_Pa")]
+    pub p_min_pa: Option<f64>,
+    /// The largest vapour quality reached (`None` if never two-phase).
+    pub quality_max: Option<f64>,
+    /// The time from the tilt to the runaway (s), `None` if none.
+    pub t_runaway_s: Option<f64>,
+    /// The slope at the runaway during a tilt (degrees), `None` otherwise.
+    pub critical_slope_deg: Option<f64>,
+    /// The final slope (degrees).
+    pub slope_deg: f64,
+    /// The largest block acceleration along the slope (m/s²).
+    pub a_max_m_s2: f64,
+    /// Contacts per grain and porosity at the first tilt step (the end of loading).
+    pub coordination_at_tilt: Option<f64>,
+    /// See `coordination_at_tilt`.
+    pub porosity_at_tilt: Option<f64>,
+    /// The pore volume's change over the shearing, relative to its value at the tilt.
+    pub dilatancy_rel: Option<f64>,
+    /// The largest |ledger residual| over the work done, once work is done.
+    pub ledger_residual_max_rel: f64,
+    /// Steps taken.
+    pub steps: u64,
+    /// Wall-clock time (s), measuring the run itself.
+    pub wall_s: f64,
+    /// Polygons times steps over the wall time, measuring the run itself.
+    pub polygon_steps_per_s: f64,
+    /// The crate's version.
+    pub version: String,
+    /// The configuration as run.
+    pub config: Config,
+    /// The phases' ends, as `(t_s, phase, reason)`.
+    pub events: Vec<(f64, String, String)>,
+    /// Warnings of the run.
+    pub warnings: Vec<String>,
+    #[serde(skip)]
+    pore_at_tilt_m3: Option<f64>,
+    #[serde(skip)]
+    last_pore_m3: f64,
+}
+
+impl Summary {
+    /// A summary of a run of `config` before its first sample.
+    #[must_use]
+    pub fn new(config: &Config) -> Self {
+        Self {
+            version: env!("CARGO_PKG_VERSION").to_owned(),
+            config: config.clone(),
+            ..Self::default()
+        }
+    }
+
+    /// Takes in the sample after a step.
+    pub fn observe(&mut self, s: &Sample, run: &Run) {
+        let t0 = self.config.water.t0_k;
+        if run.water().is_some() {
+            let rise = s.t_k - t0;
+            self.dt_max_k = Some(self.dt_max_k.map_or(rise, |d| d.max(rise)));
+            self.p_max_pa = Some(self.p_max_pa.map_or(s.p_pa, |p| p.max(s.p_pa)));
+            self.p_min_pa = Some(self.p_min_pa.map_or(s.p_pa, |p| p.min(s.p_pa)));
+        }
+        if let Some(x) = s.quality {
+            self.quality_max = Some(self.quality_max.map_or(x, |q| q.max(x)));
+        }
+        if s.phase >= Phase::Tilt && self.t_tilt_s.is_none() {
+            self.t_tilt_s = Some(s.t_s);
+            self.coordination_at_tilt = Some(s.coordination);
+            self.porosity_at_tilt = Some(s.porosity);
+            self.pore_at_tilt_m3 = Some(s.pore_volume_m3);
+        }
+        if s.phase >= Phase::Tilt {
+            self.a_max_m_s2 = self.a_max_m_s2.max(s.block_ax_m_s2);
+        }
+        self.last_pore_m3 = s.pore_volume_m3;
+        self.dilatancy_rel = self.pore_at_tilt_m3.map(|v0| (self.last_pore_m3 - v0) / v0);
+        let scale = run.state().ledger().work_scale_j();
+        if scale > 0.0 {
+            self.ledger_residual_max_rel = self
+                .ledger_residual_max_rel
+                .max(s.ledger_residual_j.abs() / scale);
+        }
+        self.slope_deg = s.slope_deg;
+        self.steps = run.state().steps();
+    }
+
+    /// Takes in the run's end.
+    pub fn finish(&mut self, run: &Run, wall_s: f64) {
+        self.t_runaway_s = run.runaway_after_tilt_s();
+        if self.t_runaway_s.is_some() && self.config.loading.tilt_rate_deg_s > 0.0 {
+            // A runaway before the slope was reached happened during the tilt.
+            let reached = run.events().iter().any(|e| e.phase == Phase::Tilt);
+            if !reached || self.slope_deg < self.config.loading.slope_deg {
+                self.critical_slope_deg = Some(self.slope_deg);
+            }
+        }
+        self.steps = run.state().steps();
+        self.wall_s = wall_s;
+        let polygons = run.state().polygons().count() as f64;
+        self.polygon_steps_per_s = if wall_s > 0.0 {
+            polygons * self.steps as f64 / wall_s
+        } else {
+            0.0
+        };
+        self.events = run
+            .events()
+            .iter()
+            .map(|e| (e.t_s, e.phase.name().to_owned(), e.reason.clone()))
+            .collect();
+        self.warnings = run.warnings().to_vec();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::number;
+
+    #[test]
+    fn numbers_are_short_and_read_back() {
+        for x in [
+            1e5,
+            293.15,
+            9.241361196968875e-9,
+            -0.0,
+            0.1 + 0.2,
+            1.0 / 3.0,
+            -2.5e-300,
+        ] {
+            let text = number(x);
+            assert_eq!(text.parse::<f64>().unwrap(), x, "{text}");
+        }
+        assert_eq!(number(1e5), "1e5");
+        assert_eq!(number(293.15), "293.15");
+        assert_eq!(number(9.241361196968875e-9), "9.241361196968875e-9");
+        assert_eq!(number(-0.0), "0");
+    }
+}

@@ -1,0 +1,131 @@
+//! The `shearband` command, run as a user runs it.
+
+use std::path::PathBuf;
+use std::process::Command;
+
+use shearband::output::TIMESERIES_COLUMNS;
+
+fn command() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_shearband"))
+}
+
+/// A fresh folder under the system's temporary directory.
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("shearband-test-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    dir
+}
+
+#[test]
+fn a_run_writes_its_folder_and_refuses_to_write_over_it() {
+    let out = scratch("run");
+    let args = [
+        "run",
+        "--out",
+        out.to_str().expect("utf-8"),
+        "--set",
+        "packing.layers=3",
+        "--set",
+        "packing.columns=12",
+        "--set",
+        "time.t_max_s=0.002",
+    ];
+    let done = command().args(args).output().expect("the command runs");
+    assert!(
+        done.status.success(),
+        "{}",
+        String::from_utf8_lossy(&done.stderr)
+    );
+    let series = std::fs::read_to_string(out.join("timeseries.csv")).expect("timeseries.csv");
+    let mut lines = series.lines();
+    assert_eq!(lines.next(), Some(TIMESERIES_COLUMNS.join(",").as_str()));
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    assert!(rows.len() > 10);
+    assert!(rows.iter().all(|r| r.len() == TIMESERIES_COLUMNS.len()));
+    let phases: Vec<&str> = rows.iter().map(|r| r[1]).collect();
+    assert_eq!(phases.first(), Some(&"deposit"));
+    assert_eq!(phases.last(), Some(&"shear"));
+    let summary: serde_json::Value = serde_json::from_str(
+        &std::fs::read_to_string(out.join("summary.json")).expect("summary.json"),
+    )
+    .expect("json");
+    assert_eq!(summary["config"]["packing"]["layers"], 3);
+    assert!(summary["steps"].as_u64().expect("steps") > 1000);
+    let config = std::fs::read_to_string(out.join("config.toml")).expect("config.toml");
+    assert!(
+        shearband::config::Config::from_toml_str(&config)
+            .expect("readable")
+            .packing
+            .layers
+            == 3
+    );
+    // A second run into the same folder is refused, saying why.
+    let again = command().args(args).output().expect("the command runs");
+    assert!(!again.status.success());
+    assert!(String::from_utf8_lossy(&again.stderr).contains("already holds a run"));
+    let _ = std::fs::remove_dir_all(&out);
+}
+
+#[test]
+fn a_bad_override_is_refused_by_name() {
+    let out = scratch("bad");
+    let done = command()
+        .args([
+            "run",
+            "--out",
+            out.to_str().expect("utf-8"),
+            "--set",
+            "packing.layers=1",
+            "--set",
+            "material.friction=-1",
+        ])
+        .output()
+        .expect("the command runs");
+    assert!(!done.status.success());
+    let stderr = String::from_utf8_lossy(&done.stderr);
+    assert!(
+        stderr.contains("packing.layers") && stderr.contains("material.friction"),
+        "{stderr}"
+    );
+    assert!(!out.join("timeseries.csv").exists());
+}
+
+#[test]
+fn the_mesh_is_the_runs_tessellation_and_reads_back() {
+    let out = scratch("mesh");
+    let done = command()
+        .args([
+            "mesh",
+            "--out",
+            out.to_str().expect("utf-8"),
+            "--layers",
+            "6",
+            "--columns",
+            "12",
+            "--seed",
+            "3",
+        ])
+        .output()
+        .expect("the command runs");
+    assert!(
+        done.status.success(),
+        "{}",
+        String::from_utf8_lossy(&done.stderr)
+    );
+    let json = std::fs::read_to_string(out.join("tessellation.json")).expect("tessellation.json");
+    // Reading validates every cell as the Voronoi cell of its seed.
+    let read: voronoi::Tessellation = serde_json::from_str(&json).expect("a valid tessellation");
+    assert_eq!(read.len(), 8 * 12);
+    let mut config = shearband::config::Config::default();
+    for set in ["packing.layers=6", "packing.columns=12", "packing.seed=3"] {
+        config.set(set).expect("set");
+    }
+    let expected = voronoi::tessellate(&config.tessellation_config()).expect("tessellation");
+    assert_eq!(read.seeds(), expected.seeds());
+    assert!(
+        std::fs::read_to_string(out.join("tessellation.svg"))
+            .expect("svg")
+            .starts_with("<svg")
+    );
+    let _ = std::fs::remove_dir_all(&out);
+}
