@@ -6,7 +6,7 @@ use std::fs;
 use std::io::{self, Write};
 use std::path::Path;
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::config::Config;
 use crate::run::{Phase, Run, Sample};
@@ -84,6 +84,11 @@ impl<W: Write> TimeSeries<W> {
         Ok(Self { out })
     }
 
+    /// Continues a time series on `out`, which already holds its header and rows.
+    pub fn append(out: W) -> Self {
+        Self { out }
+    }
+
     /// Appends `sample` as a row (numbers in their shortest round-trip form, empty where
     /// undefined) and flushes.
     ///
@@ -152,7 +157,7 @@ pub fn row(s: &Sample) -> Vec<String> {
 }
 
 /// The headline numbers of a run, gathered sample by sample.
-#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Summary {
     /// The time the tilt started (s).
     pub t_tilt_s: Option<f64>,
@@ -198,10 +203,10 @@ pub struct Summary {
     pub events: Vec<(f64, String, String)>,
     /// Warnings of the run.
     pub warnings: Vec<String>,
-    #[serde(skip)]
-    pore_at_tilt_m3: Option<f64>,
-    #[serde(skip)]
-    last_pore_m3: f64,
+    /// The pore volume at the first tilt step and at the last sample (m³).
+    pub pore_volume_at_tilt_m3: Option<f64>,
+    /// See `pore_volume_at_tilt_m3`.
+    pub pore_volume_end_m3: f64,
 }
 
 impl Summary {
@@ -231,13 +236,15 @@ impl Summary {
             self.t_tilt_s = Some(s.t_s);
             self.coordination_at_tilt = Some(s.coordination);
             self.porosity_at_tilt = Some(s.porosity);
-            self.pore_at_tilt_m3 = Some(s.pore_volume_m3);
+            self.pore_volume_at_tilt_m3 = Some(s.pore_volume_m3);
         }
         if s.phase >= Phase::Tilt {
             self.a_max_m_s2 = self.a_max_m_s2.max(s.block_ax_m_s2);
         }
-        self.last_pore_m3 = s.pore_volume_m3;
-        self.dilatancy_rel = self.pore_at_tilt_m3.map(|v0| (self.last_pore_m3 - v0) / v0);
+        self.pore_volume_end_m3 = s.pore_volume_m3;
+        self.dilatancy_rel = self
+            .pore_volume_at_tilt_m3
+            .map(|v0| (s.pore_volume_m3 - v0) / v0);
         let scale = run.state().ledger().work_scale_j();
         if scale > 0.0 {
             self.ledger_residual_max_rel = self
@@ -248,8 +255,9 @@ impl Summary {
         self.steps = run.state().steps();
     }
 
-    /// Takes in the run's end.
-    pub fn finish(&mut self, run: &Run, wall_s: f64) {
+    /// Takes in the run's end, `steps_timed` of its steps having taken `wall_s` (all of
+    /// them, or those since a resume).
+    pub fn finish(&mut self, run: &Run, wall_s: f64, steps_timed: u64) {
         self.t_runaway_s = run.runaway_after_tilt_s();
         if self.t_runaway_s.is_some() && self.config.loading.tilt_rate_deg_s > 0.0 {
             // A runaway before the slope was reached happened during the tilt.
@@ -262,7 +270,7 @@ impl Summary {
         self.wall_s = wall_s;
         let polygons = run.state().polygons().count() as f64;
         self.polygon_steps_per_s = if wall_s > 0.0 {
-            polygons * self.steps as f64 / wall_s
+            polygons * steps_timed as f64 / wall_s
         } else {
             0.0
         };
@@ -297,5 +305,68 @@ mod tests {
         assert_eq!(number(293.15), "293.15");
         assert_eq!(number(9.241361196968875e-9), "9.241361196968875e-9");
         assert_eq!(number(-0.0), "0");
+    }
+}
+
+/// The first bytes of a run's checkpoint.
+const CHECKPOINT_MAGIC: [u8; 9] = *b"shearband";
+/// The checkpoint layout's version: bumped whenever `Run` or `Summary` change shape.
+pub const CHECKPOINT_VERSION: u32 = 1;
+
+/// A run's checkpoint: the run, its summary so far, and how many time-series rows had
+/// been written.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Checkpoint {
+    /// The run.
+    pub run: Run,
+    /// Its summary so far.
+    pub summary: Summary,
+    /// The time-series rows written so far (the header not counted).
+    pub rows: u64,
+}
+
+impl Checkpoint {
+    /// The checkpoint as bytes: magic, version, then bincode 2.
+    ///
+    /// # Errors
+    ///
+    /// The encoder's error (it does not fail for a run in memory).
+    pub fn to_bytes(&self) -> Result<Vec<u8>, String> {
+        let mut bytes = CHECKPOINT_MAGIC.to_vec();
+        bytes.extend_from_slice(&CHECKPOINT_VERSION.to_le_bytes());
+        let body = bincode::serde::encode_to_vec(self, bincode::config::standard())
+            .map_err(|e| format!("encoding the checkpoint: {e}"))?;
+        bytes.extend_from_slice(&body);
+        Ok(bytes)
+    }
+
+    /// Reads a checkpoint written by [`Checkpoint::to_bytes`].
+    ///
+    /// # Errors
+    ///
+    /// A message saying why the bytes are not a checkpoint this build reads: not one,
+    /// another version, truncated or corrupt.
+    pub fn from_bytes(bytes: &[u8]) -> Result<Self, String> {
+        let header = CHECKPOINT_MAGIC.len() + 4;
+        if bytes.len() < header || bytes[..CHECKPOINT_MAGIC.len()] != CHECKPOINT_MAGIC {
+            return Err("not a shearband checkpoint".into());
+        }
+        let mut version = [0u8; 4];
+        version.copy_from_slice(&bytes[CHECKPOINT_MAGIC.len()..header]);
+        let version = u32::from_le_bytes(version);
+        if version != CHECKPOINT_VERSION {
+            return Err(format!(
+                "checkpoint version {version}; this build reads version {CHECKPOINT_VERSION}"
+            ));
+        }
+        let (checkpoint, used): (Self, usize) =
+            bincode::serde::decode_from_slice(&bytes[header..], bincode::config::standard())
+                .map_err(|e| {
+                    format!("the checkpoint does not decode (truncated or corrupt): {e}")
+                })?;
+        if used != bytes.len() - header {
+            return Err("the checkpoint has trailing bytes (corrupt)".into());
+        }
+        Ok(checkpoint)
     }
 }

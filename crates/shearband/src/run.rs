@@ -6,13 +6,14 @@
 
 use dem_core::{BodyKind, DemError, Params, State, StepInput, StepReport, UpperDrive, step};
 use polyclip::Vec2;
+use serde::{Deserialize, Serialize};
 
 use crate::config::{Closing, Config, ConfigErrors, Preparation};
 use crate::packing::{self, PackingError};
 use crate::water::{Grains, PoreWater, WaterError};
 
 /// The phases of a run, in order.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
 pub enum Phase {
     /// The grains fall under gravity at zero slope; the upper block is held above them.
     Deposit,
@@ -100,7 +101,7 @@ pub enum RunError {
 }
 
 /// A phase's end, as the run logs it.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Event {
     /// The time (s).
     pub t_s: f64,
@@ -182,11 +183,14 @@ pub struct Sample {
     pub ledger_residual_j: f64,
 }
 
-/// A run in progress.
-#[derive(Debug)]
+/// A run in progress: everything the next step reads (saved whole in a checkpoint).
+#[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Run {
     config: Config,
     params: Params,
+    /// Saved as the engine's own checkpoint, whose restore checks it and rebuilds what
+    /// it derives.
+    #[serde(with = "engine_checkpoint")]
     state: State,
     phase: Phase,
     phase_start_s: f64,
@@ -197,7 +201,8 @@ pub struct Run {
     grains: Grains,
     heat_total_j: f64,
     heat_water_j: f64,
-    last_report: Option<StepReport>,
+    /// The grains' contact force on the upper block over the last step (N).
+    last_force_n: Vec2,
     block_ax_m_s2: f64,
     tilt_start_s: Option<f64>,
     runaway_s: Option<f64>,
@@ -260,7 +265,7 @@ impl Run {
             },
             heat_total_j: 0.0,
             heat_water_j: 0.0,
-            last_report: None,
+            last_force_n: Vec2::ZERO,
             block_ax_m_s2: 0.0,
             tilt_start_s: None,
             runaway_s: None,
@@ -412,7 +417,7 @@ impl Run {
             })?;
         self.block_ax_m_s2 = (self.state.upper_block().velocity.x - vx_before) / self.params.dt_s;
         self.couple(&report)?;
-        self.last_report = Some(report);
+        self.last_force_n = report.upper_contact_force_n;
         self.check()?;
         self.advance_phase()
     }
@@ -584,10 +589,7 @@ impl Run {
         let block = state.upper_block();
         let period = state.period_m();
         let area = period * self.config.packing.thickness_m;
-        let force = self
-            .last_report
-            .as_ref()
-            .map_or(Vec2::ZERO, |r| r.upper_contact_force_n);
+        let force = self.last_force_n;
         let (shear, normal) = (-force.x / area, force.y / area);
         let (mut per_grain, mut contacts, mut sliding) = (0usize, 0usize, 0usize);
         for c in state.contacts() {
@@ -668,5 +670,25 @@ impl Run {
             w_load_j: ledger.load_work_j,
             ledger_residual_j: state.energy_residual(),
         }
+    }
+}
+
+/// The engine's state inside a run's checkpoint, as the engine's own checkpoint bytes.
+mod engine_checkpoint {
+    use dem_core::State;
+    use serde::{Deserialize, Deserializer, Serialize, Serializer, de::Error};
+
+    pub(super) fn serialize<S: Serializer>(
+        state: &State,
+        serializer: S,
+    ) -> Result<S::Ok, S::Error> {
+        state.to_checkpoint().serialize(serializer)
+    }
+
+    pub(super) fn deserialize<'de, D: Deserializer<'de>>(
+        deserializer: D,
+    ) -> Result<State, D::Error> {
+        let bytes = Vec::<u8>::deserialize(deserializer)?;
+        State::from_checkpoint(&bytes).map_err(D::Error::custom)
     }
 }

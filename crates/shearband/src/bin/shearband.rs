@@ -8,7 +8,7 @@ use std::time::Instant;
 use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand};
 use shearband::config::Config;
-use shearband::output::{Summary, TimeSeries, write_atomically};
+use shearband::output::{Checkpoint, Summary, TimeSeries, write_atomically};
 use shearband::run::Run;
 
 /// A tilted shear band of Voronoi grains whose pore water is heated by their friction.
@@ -35,6 +35,10 @@ enum Command {
         /// Overrides a field, `section.key=value`; repeatable.
         #[arg(long = "set", value_name = "KEY=VALUE")]
         sets: Vec<String>,
+        /// Continues the run in `--out` from its last checkpoint (the time series is cut
+        /// back to the checkpoint; the configuration is the folder's own).
+        #[arg(long)]
+        resume: bool,
     },
     /// Writes the tessellation of a packing (`tessellation.json` and an SVG), face rows
     /// included, before shrinking.
@@ -62,7 +66,16 @@ enum Command {
 
 fn main() -> ExitCode {
     match Cli::parse().command {
-        Command::Run { config, out, sets } => report(run(config.as_deref(), &out, &sets)),
+        Command::Run {
+            config,
+            out,
+            sets,
+            resume,
+        } => report(if resume {
+            resume_run(&out)
+        } else {
+            run(config.as_deref(), &out, &sets)
+        }),
         Command::Mesh {
             out,
             layers,
@@ -109,23 +122,90 @@ fn run(config: Option<&Path>, out: &Path, sets: &[String]) -> Result<()> {
     let config = load_config(config, sets)?;
     if out.join("timeseries.csv").exists() {
         bail!(
-            "{} already holds a run; choose another --out",
+            "{} already holds a run; choose another --out, or --resume it",
             out.display()
         );
     }
-    std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
+    std::fs::create_dir_all(out.join("checkpoints"))
+        .with_context(|| format!("creating {}", out.display()))?;
     let text = config
         .to_toml_string()
         .context("writing the configuration")?;
     write_atomically(&out.join("config.toml"), text.as_bytes()).context("writing config.toml")?;
-    let started = Instant::now();
-    let mut run = Run::new(&config)?;
+    let run = Run::new(&config)?;
     let file =
         std::fs::File::create(out.join("timeseries.csv")).context("creating timeseries.csv")?;
-    let mut series = TimeSeries::new(BufWriter::new(file)).context("writing timeseries.csv")?;
-    let mut summary = Summary::new(&config);
+    let series = TimeSeries::new(BufWriter::new(file)).context("writing timeseries.csv")?;
+    drive(out, run, Summary::new(&config), series, 0, Vec::new())
+}
+
+/// Continues the run in `out` from the last checkpoint of its index.
+fn resume_run(out: &Path) -> Result<()> {
+    let index_path = out.join("checkpoints").join("index.csv");
+    let index = std::fs::read_to_string(&index_path)
+        .with_context(|| format!("reading {}", index_path.display()))?;
+    let lines: Vec<String> = index.lines().skip(1).map(str::to_owned).collect();
+    let last = lines
+        .last()
+        .with_context(|| format!("{} lists no checkpoint", index_path.display()))?;
+    let file = last.rsplit(',').next().context("a malformed index line")?;
+    let path = out.join("checkpoints").join(file);
+    let bytes = std::fs::read(&path).with_context(|| format!("reading {}", path.display()))?;
+    let checkpoint =
+        Checkpoint::from_bytes(&bytes).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))?;
+    // Cut the time series back to the rows the checkpoint had seen.
+    let series_path = out.join("timeseries.csv");
+    let text = std::fs::read_to_string(&series_path)
+        .with_context(|| format!("reading {}", series_path.display()))?;
+    let keep = 1 + usize::try_from(checkpoint.rows).context("row count")?;
+    let kept: Vec<&str> = text.lines().take(keep).collect();
+    if kept.len() < keep {
+        bail!(
+            "{} has {} rows, fewer than its checkpoint's {}",
+            series_path.display(),
+            kept.len() - 1,
+            checkpoint.rows
+        );
+    }
+    let mut cut = kept.join("\n");
+    cut.push('\n');
+    write_atomically(&series_path, cut.as_bytes()).context("cutting timeseries.csv back")?;
+    let file = std::fs::OpenOptions::new()
+        .append(true)
+        .open(&series_path)
+        .context("reopening timeseries.csv")?;
+    let series = TimeSeries::append(BufWriter::new(file));
+    eprintln!(
+        "resuming from {} (step {})",
+        path.display(),
+        checkpoint.run.state().steps()
+    );
+    drive(
+        out,
+        checkpoint.run,
+        checkpoint.summary,
+        series,
+        checkpoint.rows,
+        lines,
+    )
+}
+
+/// Steps `run` to its end, writing the time series, the checkpoints and the summary.
+fn drive(
+    out: &Path,
+    mut run: Run,
+    mut summary: Summary,
+    mut series: TimeSeries<BufWriter<std::fs::File>>,
+    mut rows: u64,
+    mut index: Vec<String>,
+) -> Result<()> {
+    let config = summary.config.clone();
+    let started = Instant::now();
+    let steps_at_start = run.state().steps();
     let every = config.output.sample_every_steps.max(1);
+    let checkpoint_every = config.output.checkpoint_every_steps;
     let mut last_log = Instant::now();
+    let mut sampled_at = None;
     let result = loop {
         if run.is_finished() {
             break Ok(());
@@ -138,6 +218,28 @@ fn run(config: Option<&Path>, out: &Path, sets: &[String]) -> Result<()> {
             let sample = run.sample();
             summary.observe(&sample, &run);
             series.write(&sample).context("writing timeseries.csv")?;
+            rows += 1;
+            sampled_at = Some(steps);
+        }
+        if checkpoint_every > 0 && steps % checkpoint_every == 0 && !run.is_finished() {
+            let checkpoint = Checkpoint {
+                run: run.clone(),
+                summary: summary.clone(),
+                rows,
+            };
+            let bytes = checkpoint.to_bytes().map_err(|e| anyhow::anyhow!(e))?;
+            let name = format!("step-{steps:010}.bin");
+            write_atomically(&out.join("checkpoints").join(&name), &bytes)
+                .context("writing a checkpoint")?;
+            index.push(format!(
+                "{steps},{},{},{},{name}",
+                run.state().time_s(),
+                run.phase().name(),
+                run.sample().slope_deg
+            ));
+            let text = format!("step,t_s,phase,slope_deg,file\n{}\n", index.join("\n"));
+            write_atomically(&out.join("checkpoints").join("index.csv"), text.as_bytes())
+                .context("writing the checkpoint index")?;
         }
         if last_log.elapsed().as_secs_f64() >= 2.0 {
             last_log = Instant::now();
@@ -146,7 +248,7 @@ fn run(config: Option<&Path>, out: &Path, sets: &[String]) -> Result<()> {
                 "{:>8} t = {:.4} s  step {steps}  {:.0} steps/s  {}",
                 run.phase().name(),
                 run.state().time_s(),
-                steps as f64 / wall,
+                (steps - steps_at_start) as f64 / wall,
                 run.water().map_or_else(String::new, |w| format!(
                     "p = {:.4e} Pa  T = {:.3} K",
                     w.state().p(),
@@ -155,10 +257,16 @@ fn run(config: Option<&Path>, out: &Path, sets: &[String]) -> Result<()> {
             );
         }
     };
-    let sample = run.sample();
-    summary.observe(&sample, &run);
-    series.write(&sample).context("writing timeseries.csv")?;
-    summary.finish(&run, started.elapsed().as_secs_f64());
+    if sampled_at != Some(run.state().steps()) {
+        let sample = run.sample();
+        summary.observe(&sample, &run);
+        series.write(&sample).context("writing timeseries.csv")?;
+    }
+    summary.finish(
+        &run,
+        started.elapsed().as_secs_f64(),
+        run.state().steps() - steps_at_start,
+    );
     let json = serde_json::to_string_pretty(&summary).context("the summary")?;
     write_atomically(&out.join("summary.json"), json.as_bytes()).context("writing summary.json")?;
     for event in run.events() {

@@ -129,3 +129,91 @@ fn the_mesh_is_the_runs_tessellation_and_reads_back() {
     );
     let _ = std::fs::remove_dir_all(&out);
 }
+
+#[test]
+fn a_killed_run_resumes_to_the_same_time_series() {
+    let out = scratch("resume");
+    let dir = out.to_str().expect("utf-8");
+    let args = [
+        "run",
+        "--out",
+        dir,
+        "--set",
+        "packing.layers=3",
+        "--set",
+        "packing.columns=12",
+        "--set",
+        "time.t_max_s=0.003",
+        "--set",
+        "output.checkpoint_every_steps=20000",
+    ];
+    let done = command().args(args).output().expect("the command runs");
+    assert!(
+        done.status.success(),
+        "{}",
+        String::from_utf8_lossy(&done.stderr)
+    );
+    let whole = std::fs::read_to_string(out.join("timeseries.csv")).expect("timeseries");
+    let index = std::fs::read_to_string(out.join("checkpoints/index.csv")).expect("index");
+    let checkpoints: Vec<&str> = index.lines().skip(1).collect();
+    assert!(checkpoints.len() >= 2, "{index}");
+    // As if killed just after the second checkpoint: later checkpoints and the summary
+    // gone, the time series a little past the checkpoint, its last row torn.
+    let keep: Vec<&str> = checkpoints[..2].to_vec();
+    for line in &checkpoints[2..] {
+        let file = line.rsplit(',').next().expect("file");
+        std::fs::remove_file(out.join("checkpoints").join(file)).expect("remove");
+    }
+    std::fs::write(
+        out.join("checkpoints/index.csv"),
+        format!("step,t_s,phase,slope_deg,file\n{}\n", keep.join("\n")),
+    )
+    .expect("index");
+    std::fs::remove_file(out.join("summary.json")).expect("summary");
+    let step: usize = keep[1]
+        .split(',')
+        .next()
+        .expect("step")
+        .parse()
+        .expect("number");
+    let rows_then = step / 100;
+    let torn: String = whole
+        .lines()
+        .take(1 + rows_then + 50)
+        .collect::<Vec<_>>()
+        .join("\n")
+        + "\n0.1,sh";
+    std::fs::write(out.join("timeseries.csv"), torn).expect("torn");
+    let resumed = command()
+        .args(["run", "--out", dir, "--resume"])
+        .output()
+        .expect("the command runs");
+    assert!(
+        resumed.status.success(),
+        "{}",
+        String::from_utf8_lossy(&resumed.stderr)
+    );
+    let again = std::fs::read_to_string(out.join("timeseries.csv")).expect("timeseries");
+    assert!(again == whole, "the resumed time series differs");
+    assert!(out.join("summary.json").exists());
+    // A corrupt checkpoint is refused with a clear error (the last one the resumed run
+    // listed).
+    let index = std::fs::read_to_string(out.join("checkpoints/index.csv")).expect("index");
+    let last = index
+        .lines()
+        .last()
+        .and_then(|l| l.rsplit(',').next())
+        .expect("file");
+    std::fs::write(
+        out.join("checkpoints").join(last),
+        b"shearband\x01\x00\x00\x00garbage",
+    )
+    .expect("corrupt");
+    let refused = command()
+        .args(["run", "--out", dir, "--resume"])
+        .output()
+        .expect("the command runs");
+    assert!(!refused.status.success());
+    assert!(String::from_utf8_lossy(&refused.stderr).contains("truncated or corrupt"));
+    let _ = std::fs::remove_dir_all(&out);
+}

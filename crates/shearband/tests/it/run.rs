@@ -112,3 +112,55 @@ fn without_heating_the_grains_stay_cold_and_the_water_moves_only_mechanically() 
     assert_eq!(water.heat_j(), 0.0);
     assert!(water.pressure_work_j() != 0.0);
 }
+
+#[test]
+fn a_checkpointed_run_continues_bit_identically() {
+    use shearband::output::{Checkpoint, Summary, row};
+    let mut config = Config::default();
+    for set in [
+        "packing.layers=3",
+        "packing.columns=12",
+        "time.t_max_s=0.003",
+    ] {
+        config.set(set).expect("override");
+    }
+    let mut run = Run::new(&config).expect("run");
+    // Into the loading, where the block, the ramp and the settling window all matter.
+    while run.phase() != Phase::Load {
+        run.step().expect("step");
+    }
+    for _ in 0..2000 {
+        run.step().expect("step");
+    }
+    let saved = Checkpoint {
+        run: run.clone(),
+        summary: Summary::new(&config),
+        rows: 7,
+    };
+    let bytes = saved.to_bytes().expect("bytes");
+    let restored = Checkpoint::from_bytes(&bytes).expect("restore");
+    assert_eq!(restored.rows, 7);
+    let mut resumed = restored.run;
+    let rows = |run: &mut Run| {
+        let mut out = Vec::new();
+        while !run.is_finished() {
+            run.step().expect("step");
+            out.push(row(&run.sample()).join(","));
+        }
+        out
+    };
+    let (a, b) = (rows(&mut run), rows(&mut resumed));
+    assert!(a.len() > 1000);
+    assert!(a == b, "the resumed run differs");
+    // A damaged checkpoint is refused, saying why.
+    assert!(
+        Checkpoint::from_bytes(&bytes[..bytes.len() / 2])
+            .unwrap_err()
+            .contains("truncated or corrupt")
+    );
+    assert!(
+        Checkpoint::from_bytes(b"shearband\x09\x00\x00\x00")
+            .unwrap_err()
+            .contains("version 9")
+    );
+}
