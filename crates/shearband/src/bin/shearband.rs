@@ -40,6 +40,11 @@ enum Command {
         #[arg(long)]
         resume: bool,
     },
+    /// Redraws the figures of a run folder from its time series.
+    Plot {
+        /// The run's folder.
+        dir: PathBuf,
+    },
     /// Writes the tessellation of a packing (`tessellation.json` and an SVG), face rows
     /// included, before shrinking.
     Mesh {
@@ -76,6 +81,7 @@ fn main() -> ExitCode {
         } else {
             run(config.as_deref(), &out, &sets)
         }),
+        Command::Plot { dir } => report(plot(&dir)),
         Command::Mesh {
             out,
             layers,
@@ -269,6 +275,7 @@ fn drive(
     );
     let json = serde_json::to_string_pretty(&summary).context("the summary")?;
     write_atomically(&out.join("summary.json"), json.as_bytes()).context("writing summary.json")?;
+    shearband::figures::draw(out, config.loading.slope_deg).map_err(|e| anyhow::anyhow!(e))?;
     for event in run.events() {
         eprintln!(
             "{:>8} ended at t = {:.6} s: {}",
@@ -281,6 +288,15 @@ fn drive(
         eprintln!("warning: {warning}");
     }
     result.map_err(anyhow::Error::from)
+}
+
+fn plot(dir: &Path) -> Result<()> {
+    let text = std::fs::read_to_string(dir.join("config.toml"))
+        .with_context(|| format!("reading {}/config.toml", dir.display()))?;
+    let config = Config::from_toml_str(&text).map_err(|e| anyhow::anyhow!("{e}"))?;
+    shearband::figures::draw(dir, config.loading.slope_deg).map_err(|e| anyhow::anyhow!(e))?;
+    eprintln!("figures written to {}", dir.display());
+    Ok(())
 }
 
 fn mesh(

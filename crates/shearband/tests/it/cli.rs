@@ -59,6 +59,26 @@ fn a_run_writes_its_folder_and_refuses_to_write_over_it() {
             .layers
             == 3
     );
+    // The figures are drawn at the end, and redrawn by `shearband plot`.
+    for name in shearband::figures::FIGURES {
+        let svg = std::fs::read_to_string(out.join(name)).expect("a figure");
+        assert!(svg.starts_with("<svg") && svg.contains("t (s)"), "{name}");
+        std::fs::remove_file(out.join(name)).expect("remove");
+    }
+    let plotted = command()
+        .args(["plot", out.to_str().expect("utf-8")])
+        .output()
+        .expect("the command runs");
+    assert!(
+        plotted.status.success(),
+        "{}",
+        String::from_utf8_lossy(&plotted.stderr)
+    );
+    assert!(
+        shearband::figures::FIGURES
+            .iter()
+            .all(|name| out.join(name).exists())
+    );
     // A second run into the same folder is refused, saying why.
     let again = command().args(args).output().expect("the command runs");
     assert!(!again.status.success());
