@@ -4,6 +4,7 @@
 
 use std::path::Path;
 
+use plotters::coord::ranged1d::ValueFormatter;
 use plotters::prelude::*;
 
 use crate::output::write_atomically;
@@ -135,28 +136,14 @@ fn figure(title: &str, y_label: &str, axis: Axis, lines: &[Line<'_>]) -> Result<
                 let mut chart = builder
                     .build_cartesian_2d(t0..t1, (y0 - pad)..(y1 + pad))
                     .map_err(err)?;
-                chart
-                    .configure_mesh()
-                    .x_desc("t (s)")
-                    .y_desc(y_label)
-                    .y_label_formatter(&tick)
-                    .draw()
-                    .map_err(err)?;
-                draw_lines(&mut chart, lines).map_err(err)?;
+                draw_lines(&mut chart, y_label, lines).map_err(err)?;
             }
             Axis::Log => {
                 let (lo, hi) = (y0.max(f64::MIN_POSITIVE) / 1.2, y1 * 1.2);
                 let mut chart = builder
                     .build_cartesian_2d(t0..t1, (lo..hi).log_scale())
                     .map_err(err)?;
-                chart
-                    .configure_mesh()
-                    .x_desc("t (s)")
-                    .y_desc(y_label)
-                    .y_label_formatter(&tick)
-                    .draw()
-                    .map_err(err)?;
-                draw_lines(&mut chart, lines).map_err(err)?;
+                draw_lines(&mut chart, y_label, lines).map_err(err)?;
             }
         }
         root.present().map_err(err)?;
@@ -164,15 +151,22 @@ fn figure(title: &str, y_label: &str, axis: Axis, lines: &[Line<'_>]) -> Result<
     Ok(svg)
 }
 
-/// Draws `lines` and their legend on `chart`.
+/// Draws the axes, `lines` and their legend on `chart`.
 fn draw_lines<'a, X, Y>(
     chart: &mut ChartContext<'a, SVGBackend<'a>, Cartesian2d<X, Y>>,
+    y_label: &str,
     lines: &[Line<'_>],
 ) -> Result<(), DrawingAreaErrorKind<std::io::Error>>
 where
-    X: Ranged<ValueType = f64>,
-    Y: Ranged<ValueType = f64>,
+    X: Ranged<ValueType = f64> + ValueFormatter<f64>,
+    Y: Ranged<ValueType = f64> + ValueFormatter<f64>,
 {
+    chart
+        .configure_mesh()
+        .x_desc("t (s)")
+        .y_desc(y_label)
+        .y_label_formatter(&tick)
+        .draw()?;
     for (label, colour, data) in lines {
         let colour = *colour;
         chart
