@@ -283,6 +283,12 @@ impl Run {
         &self.state
     }
 
+    /// The current slope (degrees).
+    #[must_use]
+    pub fn slope_deg(&self) -> f64 {
+        self.slope_rad.to_degrees()
+    }
+
     /// The current phase.
     #[must_use]
     pub fn phase(&self) -> Phase {

@@ -3,13 +3,14 @@
 use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand};
 use shearband::config::Config;
 use shearband::output::{Checkpoint, Summary, TimeSeries, write_atomically};
-use shearband::run::Run;
+use shearband::run::{Phase, Run};
 
 /// A tilted shear band of Voronoi grains whose pore water is heated by their friction.
 #[derive(Debug, Parser)]
@@ -196,6 +197,41 @@ fn resume_run(out: &Path) -> Result<()> {
     )
 }
 
+/// Set by SIGINT: the run saves a checkpoint and stops.
+static INTERRUPTED: AtomicBool = AtomicBool::new(false);
+
+/// Writes a checkpoint of `run` and lists it in the index, both atomically.
+fn save_checkpoint(
+    out: &Path,
+    run: &Run,
+    summary: &Summary,
+    rows: u64,
+    index: &mut Vec<String>,
+) -> Result<()> {
+    let steps = run.state().steps();
+    let checkpoint = Checkpoint {
+        run: run.clone(),
+        summary: summary.clone(),
+        rows,
+    };
+    let bytes = checkpoint.to_bytes().map_err(|e| anyhow::anyhow!(e))?;
+    let name = format!("step-{steps:010}.bin");
+    write_atomically(&out.join("checkpoints").join(&name), &bytes)
+        .context("writing a checkpoint")?;
+    if index.last().is_some_and(|line| line.ends_with(&name)) {
+        return Ok(());
+    }
+    index.push(format!(
+        "{steps},{},{},{},{name}",
+        run.state().time_s(),
+        run.phase().name(),
+        run.slope_deg()
+    ));
+    let text = format!("step,t_s,phase,slope_deg,file\n{}\n", index.join("\n"));
+    write_atomically(&out.join("checkpoints").join("index.csv"), text.as_bytes())
+        .context("writing the checkpoint index")
+}
+
 /// Steps `run` to its end, writing the time series, the checkpoints and the summary.
 fn drive(
     out: &Path,
@@ -212,6 +248,10 @@ fn drive(
     let checkpoint_every = config.output.checkpoint_every_steps;
     let mut last_log = Instant::now();
     let mut sampled_at = None;
+    let mut last_slope = 0.0;
+    // A first Ctrl-C asks for a checkpoint and a clean stop; the handler only sets a flag.
+    ctrlc::set_handler(|| INTERRUPTED.store(true, Ordering::Relaxed))
+        .context("installing the interrupt handler")?;
     let result = loop {
         if run.is_finished() {
             break Ok(());
@@ -227,25 +267,23 @@ fn drive(
             rows += 1;
             sampled_at = Some(steps);
         }
-        if checkpoint_every > 0 && steps % checkpoint_every == 0 && !run.is_finished() {
-            let checkpoint = Checkpoint {
-                run: run.clone(),
-                summary: summary.clone(),
-                rows,
-            };
-            let bytes = checkpoint.to_bytes().map_err(|e| anyhow::anyhow!(e))?;
-            let name = format!("step-{steps:010}.bin");
-            write_atomically(&out.join("checkpoints").join(&name), &bytes)
-                .context("writing a checkpoint")?;
-            index.push(format!(
-                "{steps},{},{},{},{name}",
-                run.state().time_s(),
-                run.phase().name(),
-                run.sample().slope_deg
-            ));
-            let text = format!("step,t_s,phase,slope_deg,file\n{}\n", index.join("\n"));
-            write_atomically(&out.join("checkpoints").join("index.csv"), text.as_bytes())
-                .context("writing the checkpoint index")?;
+        let interrupted = INTERRUPTED.load(Ordering::Relaxed);
+        let slope = run.slope_deg();
+        let by_steps = checkpoint_every > 0 && steps % checkpoint_every == 0;
+        let by_slope = run.phase() == Phase::Tilt
+            && config.output.checkpoint_every_deg > 0.0
+            && slope >= last_slope + config.output.checkpoint_every_deg;
+        if (by_steps || by_slope || interrupted) && !run.is_finished() {
+            save_checkpoint(out, &run, &summary, rows, &mut index)?;
+            if by_slope {
+                last_slope = slope;
+            }
+        }
+        if interrupted {
+            bail!(
+                "interrupted at step {steps} (t = {} s); the checkpoint is saved: continue with --resume",
+                run.state().time_s()
+            );
         }
         if last_log.elapsed().as_secs_f64() >= 2.0 {
             last_log = Instant::now();

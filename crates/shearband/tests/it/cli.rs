@@ -9,6 +9,22 @@ fn command() -> Command {
     Command::new(env!("CARGO_BIN_EXE_shearband"))
 }
 
+/// `run --out dir` on a 3 × 12 band with the overrides `sets`.
+fn small_run_args(dir: &str, sets: &[&str]) -> Vec<String> {
+    let mut args: Vec<String> = ["run", "--out", dir]
+        .iter()
+        .map(|s| (*s).to_owned())
+        .collect();
+    for set in ["packing.layers=3", "packing.columns=12"]
+        .iter()
+        .chain(sets)
+    {
+        args.push("--set".to_owned());
+        args.push((*set).to_owned());
+    }
+    args
+}
+
 /// A fresh folder under the system's temporary directory.
 fn scratch(name: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("shearband-test-{}-{name}", std::process::id()));
@@ -19,18 +35,8 @@ fn scratch(name: &str) -> PathBuf {
 #[test]
 fn a_run_writes_its_folder_and_refuses_to_write_over_it() {
     let out = scratch("run");
-    let args = [
-        "run",
-        "--out",
-        out.to_str().expect("utf-8"),
-        "--set",
-        "packing.layers=3",
-        "--set",
-        "packing.columns=12",
-        "--set",
-        "time.t_max_s=0.002",
-    ];
-    let done = command().args(args).output().expect("the command runs");
+    let args = small_run_args(out.to_str().expect("utf-8"), &["time.t_max_s=0.002"]);
+    let done = command().args(&args).output().expect("the command runs");
     assert!(
         done.status.success(),
         "{}",
@@ -80,7 +86,7 @@ fn a_run_writes_its_folder_and_refuses_to_write_over_it() {
             .all(|name| out.join(name).exists())
     );
     // A second run into the same folder is refused, saying why.
-    let again = command().args(args).output().expect("the command runs");
+    let again = command().args(&args).output().expect("the command runs");
     assert!(!again.status.success());
     assert!(String::from_utf8_lossy(&again.stderr).contains("already holds a run"));
     let _ = std::fs::remove_dir_all(&out);
@@ -154,20 +160,11 @@ fn the_mesh_is_the_runs_tessellation_and_reads_back() {
 fn a_killed_run_resumes_to_the_same_time_series() {
     let out = scratch("resume");
     let dir = out.to_str().expect("utf-8");
-    let args = [
-        "run",
-        "--out",
+    let args = small_run_args(
         dir,
-        "--set",
-        "packing.layers=3",
-        "--set",
-        "packing.columns=12",
-        "--set",
-        "time.t_max_s=0.003",
-        "--set",
-        "output.checkpoint_every_steps=20000",
-    ];
-    let done = command().args(args).output().expect("the command runs");
+        &["time.t_max_s=0.003", "output.checkpoint_every_steps=20000"],
+    );
+    let done = command().args(&args).output().expect("the command runs");
     assert!(
         done.status.success(),
         "{}",
@@ -235,5 +232,71 @@ fn a_killed_run_resumes_to_the_same_time_series() {
         .expect("the command runs");
     assert!(!refused.status.success());
     assert!(String::from_utf8_lossy(&refused.stderr).contains("truncated or corrupt"));
+    let _ = std::fs::remove_dir_all(&out);
+}
+
+#[test]
+fn a_slow_tilt_is_checkpointed_by_degrees_and_an_interrupt_saves_one() {
+    let out = scratch("tilt");
+    let dir = out.to_str().expect("utf-8");
+    // Tilting at 1000°/s to 30°: 30 ms of tilt, a checkpoint every 10°.
+    let child = command()
+        .args(small_run_args(
+            dir,
+            &[
+                "loading.tilt_rate_deg_s=1000",
+                "output.checkpoint_every_deg=10",
+                "output.checkpoint_every_steps=0",
+                "time.t_max_s=5",
+            ],
+        ))
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("the command starts");
+    // Wait for the tilt's checkpoints, then interrupt the long shear that follows.
+    let index = out.join("checkpoints/index.csv");
+    let started = std::time::Instant::now();
+    let tilt_rows = |text: &str| text.lines().filter(|l| l.contains(",tilt,")).count();
+    while tilt_rows(&std::fs::read_to_string(&index).unwrap_or_default()) < 2 {
+        assert!(started.elapsed().as_secs() < 120, "no tilt checkpoints");
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    let listed = std::fs::read_to_string(&index)
+        .expect("index")
+        .lines()
+        .count();
+    let signal = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .expect("kill");
+    assert!(signal.success());
+    let done = child.wait_with_output().expect("the command ends");
+    assert!(!done.status.success());
+    let stderr = String::from_utf8_lossy(&done.stderr);
+    assert!(
+        stderr.contains("interrupted") && stderr.contains("--resume"),
+        "{stderr}"
+    );
+    // The interrupt left one more checkpoint, which a resume reads.
+    let text = std::fs::read_to_string(&index).expect("index");
+    assert_eq!(text.lines().count(), listed + 1, "{text}");
+    // The checkpoints by degree (all but the interrupt's, the last) are 10° apart.
+    let lines: Vec<&str> = text.lines().collect();
+    let slopes: Vec<f64> = lines[..lines.len() - 1]
+        .iter()
+        .filter(|l| l.contains(",tilt,"))
+        .map(|l| l.split(',').nth(3).expect("slope").parse().expect("number"))
+        .collect();
+    assert!(
+        slopes.windows(2).all(|w| w[1] - w[0] >= 10.0 - 1e-9),
+        "{slopes:?}"
+    );
+    let last = text
+        .lines()
+        .last()
+        .and_then(|l| l.rsplit(',').next())
+        .expect("file");
+    let bytes = std::fs::read(out.join("checkpoints").join(last)).expect("checkpoint");
+    assert!(shearband::output::Checkpoint::from_bytes(&bytes).is_ok());
     let _ = std::fs::remove_dir_all(&out);
 }
