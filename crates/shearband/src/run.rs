@@ -283,6 +283,12 @@ impl Run {
         &self.state
     }
 
+    /// The simulated time since the tilt started (s), `None` before it.
+    #[must_use]
+    pub fn time_since_tilt_s(&self) -> Option<f64> {
+        Some(self.state.time_s() - self.tilt_start_s?)
+    }
+
     /// The current slope (degrees).
     #[must_use]
     pub fn slope_deg(&self) -> f64 {

@@ -1,6 +1,6 @@
 //! The `shearband` command: run one band from a configuration, or write its mesh.
 
-use std::io::BufWriter;
+use std::io::{BufWriter, IsTerminal};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -8,6 +8,7 @@ use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
 use clap::{Parser, Subcommand};
+use indicatif::{ProgressBar, ProgressStyle};
 use shearband::config::Config;
 use shearband::output::{Checkpoint, Summary, TimeSeries, write_atomically};
 use shearband::run::{Phase, Run};
@@ -197,6 +198,68 @@ fn resume_run(out: &Path) -> Result<()> {
     )
 }
 
+/// Progress on stderr: a bar on a terminal (phase, simulated time, steps per second, the
+/// shearing's share of `t_max_s` and its ETA), plain lines every 2 s otherwise.
+struct Progress {
+    bar: Option<ProgressBar>,
+    t_max_s: f64,
+    last_line: std::cell::Cell<Option<Instant>>,
+}
+
+impl Progress {
+    fn new(t_max_s: f64) -> Self {
+        let bar = std::io::stderr().is_terminal().then(|| {
+            let bar = ProgressBar::new(1000);
+            let style =
+                ProgressStyle::with_template("{spinner} {msg} [{bar:30}] {percent:>3}% ETA {eta}")
+                    .unwrap_or_else(|_| ProgressStyle::default_bar());
+            bar.set_style(style);
+            bar
+        });
+        Self {
+            bar,
+            t_max_s,
+            last_line: std::cell::Cell::new(None),
+        }
+    }
+
+    fn show(&self, run: &Run, started: Instant, steps_at_start: u64) {
+        let steps = run.state().steps();
+        let rate = (steps - steps_at_start) as f64 / started.elapsed().as_secs_f64().max(1e-9);
+        let water = run.water().map_or_else(String::new, |w| {
+            format!("  p {:.3e} Pa  T {:.3} K", w.state().p(), w.state().t())
+        });
+        let message = format!(
+            "{:>7} t {:.4} s  {rate:.0} steps/s{water}",
+            run.phase().name(),
+            run.state().time_s()
+        );
+        match &self.bar {
+            Some(bar) => {
+                let sheared = run.time_since_tilt_s().unwrap_or(0.0);
+                bar.set_position((1000.0 * (sheared / self.t_max_s).clamp(0.0, 1.0)) as u64);
+                bar.set_message(message);
+            }
+            None => {
+                let due = self
+                    .last_line
+                    .get()
+                    .is_none_or(|t| t.elapsed().as_secs_f64() >= 2.0);
+                if due {
+                    self.last_line.set(Some(Instant::now()));
+                    eprintln!("{message}  step {steps}");
+                }
+            }
+        }
+    }
+
+    fn finish(&self) {
+        if let Some(bar) = &self.bar {
+            bar.finish_and_clear();
+        }
+    }
+}
+
 /// Set by SIGINT: the run saves a checkpoint and stops.
 static INTERRUPTED: AtomicBool = AtomicBool::new(false);
 
@@ -247,6 +310,7 @@ fn drive(
     let every = config.output.sample_every_steps.max(1);
     let checkpoint_every = config.output.checkpoint_every_steps;
     let mut last_log = Instant::now();
+    let progress = Progress::new(config.time.t_max_s);
     let mut sampled_at = None;
     let mut last_slope = 0.0;
     // A first Ctrl-C asks for a checkpoint and a clean stop; the handler only sets a flag.
@@ -285,22 +349,12 @@ fn drive(
                 run.state().time_s()
             );
         }
-        if last_log.elapsed().as_secs_f64() >= 2.0 {
+        if last_log.elapsed().as_secs_f64() >= 0.25 {
             last_log = Instant::now();
-            let wall = started.elapsed().as_secs_f64();
-            eprintln!(
-                "{:>8} t = {:.4} s  step {steps}  {:.0} steps/s  {}",
-                run.phase().name(),
-                run.state().time_s(),
-                (steps - steps_at_start) as f64 / wall,
-                run.water().map_or_else(String::new, |w| format!(
-                    "p = {:.4e} Pa  T = {:.3} K",
-                    w.state().p(),
-                    w.state().t()
-                )),
-            );
+            progress.show(&run, started, steps_at_start);
         }
     };
+    progress.finish();
     if sampled_at != Some(run.state().steps()) {
         let sample = run.sample();
         summary.observe(&sample, &run);
