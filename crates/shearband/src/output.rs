@@ -310,8 +310,16 @@ mod tests {
 
 /// The first bytes of a run's checkpoint.
 const CHECKPOINT_MAGIC: [u8; 9] = *b"shearband";
-/// The checkpoint layout's version: bumped whenever `Run` or `Summary` change shape.
-pub const CHECKPOINT_VERSION: u32 = 1;
+/// The checkpoint layout's version: bumped whenever `Run` or `Summary` change shape (2:
+/// the checksum).
+pub const CHECKPOINT_VERSION: u32 = 2;
+
+/// The 64-bit FNV-1a hash of `bytes`, the checkpoint's guard against damage.
+fn checksum(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3)
+    })
+}
 
 /// A run's checkpoint: the run, its summary so far, and how many time-series rows had
 /// been written.
@@ -326,7 +334,7 @@ pub struct Checkpoint {
 }
 
 impl Checkpoint {
-    /// The checkpoint as bytes: magic, version, then bincode 2.
+    /// The checkpoint as bytes: magic, version, the body's checksum, then bincode 2.
     ///
     /// # Errors
     ///
@@ -336,6 +344,7 @@ impl Checkpoint {
         bytes.extend_from_slice(&CHECKPOINT_VERSION.to_le_bytes());
         let body = bincode::serde::encode_to_vec(self, bincode::config::standard())
             .map_err(|e| format!("encoding the checkpoint: {e}"))?;
+        bytes.extend_from_slice(&checksum(&body).to_le_bytes());
         bytes.extend_from_slice(&body);
         Ok(bytes)
     }
@@ -345,19 +354,30 @@ impl Checkpoint {
     /// # Errors
     ///
     /// A message saying why the bytes are not a checkpoint this build reads: not one,
-    /// another version, truncated or corrupt.
+    /// another version, damaged (the checksum) or truncated.
     pub fn from_bytes(bytes: &[u8]) -> Result<Self, String> {
-        let header = CHECKPOINT_MAGIC.len() + 4;
-        if bytes.len() < header || bytes[..CHECKPOINT_MAGIC.len()] != CHECKPOINT_MAGIC {
+        let versioned = CHECKPOINT_MAGIC.len() + 4;
+        if bytes.len() < versioned || bytes[..CHECKPOINT_MAGIC.len()] != CHECKPOINT_MAGIC {
             return Err("not a shearband checkpoint".into());
         }
         let mut version = [0u8; 4];
-        version.copy_from_slice(&bytes[CHECKPOINT_MAGIC.len()..header]);
+        version.copy_from_slice(&bytes[CHECKPOINT_MAGIC.len()..versioned]);
         let version = u32::from_le_bytes(version);
         if version != CHECKPOINT_VERSION {
             return Err(format!(
                 "checkpoint version {version}; this build reads version {CHECKPOINT_VERSION}"
             ));
+        }
+        let header = versioned + 8;
+        if bytes.len() < header {
+            return Err("the checkpoint is truncated before its checksum".into());
+        }
+        let mut stored = [0u8; 8];
+        stored.copy_from_slice(&bytes[versioned..header]);
+        if u64::from_le_bytes(stored) != checksum(&bytes[header..]) {
+            return Err(
+                "the checkpoint's checksum does not match: it is damaged or truncated".into(),
+            );
         }
         let (checkpoint, used): (Self, usize) =
             bincode::serde::decode_from_slice(&bytes[header..], bincode::config::standard())

@@ -195,14 +195,21 @@ fn a_bad_checkpoint_is_an_error_that_says_why() {
         Err(DemError::Checkpoint(m)) => m,
         other => panic!("expected a checkpoint error, got {other:?}"),
     };
-    assert!(message(&bytes[..bytes.len() / 2]).contains("cannot decode"));
+    assert!(message(&bytes[..bytes.len() / 2]).contains("checksum"));
     assert!(message(b"not a checkpoint at all").contains("not a dem-core checkpoint"));
     let mut newer = bytes.clone();
     newer[8] += 1;
-    assert!(message(&newer).contains("version 2"));
-    let mut longer = bytes;
+    assert!(message(&newer).contains("version 3"));
+    let mut longer = bytes.clone();
     longer.push(0);
-    assert!(message(&longer).contains("trailing"));
+    assert!(message(&longer).contains("checksum"));
+    // Any damage is refused, not resumed wrong: a large number written over any 8 bytes
+    // of the state (without the checksum, most such states decode, with a wild value).
+    for offset in (20..bytes.len() - 8).step_by(37) {
+        let mut damaged = bytes.clone();
+        damaged[offset..offset + 8].copy_from_slice(&(u64::MAX / 4).to_le_bytes());
+        assert!(message(&damaged).contains("checksum"), "offset {offset}");
+    }
 }
 
 #[test]

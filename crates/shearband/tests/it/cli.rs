@@ -221,17 +221,18 @@ fn a_killed_run_resumes_to_the_same_time_series() {
         .last()
         .and_then(|l| l.rsplit(',').next())
         .expect("file");
-    std::fs::write(
-        out.join("checkpoints").join(last),
-        b"shearband\x01\x00\x00\x00garbage",
-    )
-    .expect("corrupt");
+    // One byte flipped in the middle: decodable perhaps, but caught by the checksum.
+    let path = out.join("checkpoints").join(last);
+    let mut bytes = std::fs::read(&path).expect("checkpoint");
+    let middle = bytes.len() / 2;
+    bytes[middle] ^= 0x10;
+    std::fs::write(&path, bytes).expect("corrupt");
     let refused = command()
         .args(["run", "--out", dir, "--resume"])
         .output()
         .expect("the command runs");
     assert!(!refused.status.success());
-    assert!(String::from_utf8_lossy(&refused.stderr).contains("truncated or corrupt"));
+    assert!(String::from_utf8_lossy(&refused.stderr).contains("damaged"));
     let _ = std::fs::remove_dir_all(&out);
 }
 

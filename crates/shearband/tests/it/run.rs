@@ -156,7 +156,7 @@ fn a_checkpointed_run_continues_bit_identically() {
     assert!(
         Checkpoint::from_bytes(&bytes[..bytes.len() / 2])
             .unwrap_err()
-            .contains("truncated or corrupt")
+            .contains("damaged or truncated")
     );
     assert!(
         Checkpoint::from_bytes(b"shearband\x09\x00\x00\x00")
