@@ -199,6 +199,8 @@ pub struct Summary {
     pub version: String,
     /// The configuration as run.
     pub config: Config,
+    /// For a branched run, the run it came from: its folder's name and the step.
+    pub parent: Option<(String, u64)>,
     /// The phases' ends, as `(t_s, phase, reason)`.
     pub events: Vec<(f64, String, String)>,
     /// Warnings of the run.

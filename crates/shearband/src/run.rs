@@ -86,6 +86,12 @@ pub enum RunError {
         /// Σ|W| (J).
         work_j: f64,
     },
+    /// A branch asked for a change it may not make.
+    #[error("a branch may not change {what}")]
+    Branch {
+        /// What it tried to change.
+        what: String,
+    },
     /// A grain left the band (above the upper block's back or below the lower's).
     #[error("step {step} (t = {t_s} s): grain {grain} left the band at y = {y_m} m")]
     Escaped {
@@ -287,6 +293,93 @@ impl Run {
     #[must_use]
     pub fn time_since_tilt_s(&self) -> Option<f64> {
         Some(self.state.time_s() - self.tilt_start_s?)
+    }
+
+    /// The configuration as run.
+    #[must_use]
+    pub fn config(&self) -> &Config {
+        &self.config
+    }
+
+    /// A new run branched from this one's state with `config`, which may differ from
+    /// this run's only in `[water]`, `loading.slope_deg`, `loading.tilt_rate_deg_s`,
+    /// `[time]` and `[output]` (issue 5). A slope at or below the current one holds the
+    /// slope where it is (the branch's configuration then records it); a steeper one is
+    /// tilted to at the new rate. Once tilting, `t_max_s` and the runaway time count from
+    /// the branch. The water closes now if its condition is already met; a water already
+    /// closed keeps its mass and its p0 and T0.
+    ///
+    /// # Errors
+    ///
+    /// [`RunError::Config`] for an invalid configuration, [`RunError::Branch`] naming a
+    /// forbidden change, [`RunError::Engine`] when the new time step is unstable.
+    pub fn branch(&self, config: &Config) -> Result<Self, RunError> {
+        config.validate()?;
+        let mut same = config.clone();
+        same.loading.slope_deg = self.config.loading.slope_deg;
+        same.loading.tilt_rate_deg_s = self.config.loading.tilt_rate_deg_s;
+        let mut changed = Vec::new();
+        if same.packing != self.config.packing {
+            changed.push("[packing]");
+        }
+        if same.material != self.config.material {
+            changed.push("[material]");
+        }
+        if same.loading != self.config.loading {
+            changed.push("[loading] beyond slope_deg and tilt_rate_deg_s");
+        }
+        if !changed.is_empty() {
+            return Err(RunError::Branch {
+                what: changed.join(", "),
+            });
+        }
+        let mut run = self.clone();
+        let now = run.state.time_s();
+        let current = run.slope_rad.to_degrees();
+        run.config = config.clone();
+        run.params.dt_s = config.time.dt_s;
+        run.params.integrator = config.time.integrator;
+        run.params.pore_force = config.water.pore_force;
+        let stability = dem_core::contact_stability(&run.params, &run.state);
+        stability
+            .check(&run.params)
+            .map_err(|source| RunError::Engine {
+                step: run.state.steps(),
+                t_s: now,
+                source,
+            })?;
+        run.finished = false;
+        run.runaway_s = None;
+        run.events.push(Event {
+            t_s: now,
+            phase: run.phase,
+            reason: format!("branched at step {}", run.state.steps()),
+        });
+        if run.phase >= Phase::Tilt {
+            if config.loading.slope_deg <= current {
+                // Held where it is: the parent's own figure when it had reached its target
+                // (the angle went through radians).
+                let target = self.config.loading.slope_deg;
+                run.config.loading.slope_deg = if (current - target).abs() < 1e-9 {
+                    target
+                } else {
+                    current
+                };
+                run.phase = Phase::Shear;
+            } else {
+                run.phase = Phase::Tilt;
+            }
+            run.tilt_start_s = Some(now);
+            run.phase_start_s = now;
+            let close = match config.water.close {
+                Closing::BeforeTilt => true,
+                Closing::AfterTilt => run.phase == Phase::Shear,
+            };
+            if close && run.water.is_none() {
+                run.close_water()?;
+            }
+        }
+        Ok(run)
     }
 
     /// The current slope (degrees).

@@ -39,8 +39,13 @@ enum Command {
         sets: Vec<String>,
         /// Continues the run in `--out` from its last checkpoint (the time series is cut
         /// back to the checkpoint; the configuration is the folder's own).
-        #[arg(long)]
+        #[arg(long, conflicts_with_all = ["config", "from"])]
         resume: bool,
+        /// Branches a new run into `--out` from another run's checkpoint; only `[water]`,
+        /// `loading.slope_deg`, `loading.tilt_rate_deg_s`, `[time]` and `[output]` may be
+        /// overridden.
+        #[arg(long, value_name = "CHECKPOINT", conflicts_with = "config")]
+        from: Option<PathBuf>,
     },
     /// Redraws the figures of a run folder from its time series.
     Plot {
@@ -78,8 +83,11 @@ fn main() -> ExitCode {
             out,
             sets,
             resume,
+            from,
         } => report(if resume {
             resume_run(&out)
+        } else if let Some(from) = from {
+            branch_run(&from, &out, &sets)
         } else {
             run(config.as_deref(), &out, &sets)
         }),
@@ -126,8 +134,9 @@ fn load_config(path: Option<&Path>, sets: &[String]) -> Result<Config> {
     Ok(config)
 }
 
-fn run(config: Option<&Path>, out: &Path, sets: &[String]) -> Result<()> {
-    let config = load_config(config, sets)?;
+/// Prepares a new run folder: refuses one that holds a run, writes the configuration
+/// and starts the time series.
+fn start_folder(out: &Path, config: &Config) -> Result<TimeSeries<BufWriter<std::fs::File>>> {
     if out.join("timeseries.csv").exists() {
         bail!(
             "{} already holds a run; choose another --out, or --resume it",
@@ -140,11 +149,52 @@ fn run(config: Option<&Path>, out: &Path, sets: &[String]) -> Result<()> {
         .to_toml_string()
         .context("writing the configuration")?;
     write_atomically(&out.join("config.toml"), text.as_bytes()).context("writing config.toml")?;
-    let run = Run::new(&config)?;
     let file =
         std::fs::File::create(out.join("timeseries.csv")).context("creating timeseries.csv")?;
-    let series = TimeSeries::new(BufWriter::new(file)).context("writing timeseries.csv")?;
+    TimeSeries::new(BufWriter::new(file)).context("writing timeseries.csv")
+}
+
+fn run(config: Option<&Path>, out: &Path, sets: &[String]) -> Result<()> {
+    let config = load_config(config, sets)?;
+    let series = start_folder(out, &config)?;
+    let run = Run::new(&config)?;
     drive(out, run, Summary::new(&config), series, 0, Vec::new())
+}
+
+/// The keys a branch may override.
+fn branchable(key: &str) -> bool {
+    let section = key.split('.').next().unwrap_or("");
+    matches!(section, "water" | "time" | "output")
+        || key == "loading.slope_deg"
+        || key == "loading.tilt_rate_deg_s"
+}
+
+/// A new run in `out` branched from the checkpoint `from` with the overrides `sets`.
+fn branch_run(from: &Path, out: &Path, sets: &[String]) -> Result<()> {
+    let bytes = std::fs::read(from).with_context(|| format!("reading {}", from.display()))?;
+    let checkpoint =
+        Checkpoint::from_bytes(&bytes).map_err(|e| anyhow::anyhow!("{}: {e}", from.display()))?;
+    let mut config = checkpoint.run.config().clone();
+    for set in sets {
+        let key = set.split('=').next().unwrap_or("").trim();
+        if !branchable(key) {
+            bail!(
+                "--set {set}: a branch may override only [water], loading.slope_deg, loading.tilt_rate_deg_s, [time] and [output], not {key}"
+            );
+        }
+        config.set(set).with_context(|| format!("--set {set}"))?;
+    }
+    let run = checkpoint.run.branch(&config)?;
+    let series = start_folder(out, run.config())?;
+    let mut summary = Summary::new(run.config());
+    // The parent as its run folder's name (the checkpoint sits in its `checkpoints/`).
+    let parent = from
+        .parent()
+        .and_then(Path::parent)
+        .and_then(Path::file_name)
+        .map_or_else(|| "?".to_owned(), |n| n.to_string_lossy().into_owned());
+    summary.parent = Some((parent, run.state().steps()));
+    drive(out, run, summary, series, 0, Vec::new())
 }
 
 /// Continues the run in `out` from the last checkpoint of its index.

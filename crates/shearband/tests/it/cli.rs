@@ -301,3 +301,111 @@ fn a_slow_tilt_is_checkpointed_by_degrees_and_an_interrupt_saves_one() {
     assert!(shearband::output::Checkpoint::from_bytes(&bytes).is_ok());
     let _ = std::fs::remove_dir_all(&out);
 }
+
+#[test]
+fn a_run_branches_from_a_checkpoint_with_only_the_allowed_changes() {
+    let parent = scratch("parent");
+    let dir = parent.to_str().expect("utf-8");
+    let args = small_run_args(
+        dir,
+        &["time.t_max_s=0.003", "output.checkpoint_every_steps=1000"],
+    );
+    let done = command().args(&args).output().expect("the command runs");
+    assert!(
+        done.status.success(),
+        "{}",
+        String::from_utf8_lossy(&done.stderr)
+    );
+    let index = std::fs::read_to_string(parent.join("checkpoints/index.csv")).expect("index");
+    let sheared = index
+        .lines()
+        .rfind(|l| l.contains(",shear,"))
+        .expect("a checkpoint while shearing");
+    let fields: Vec<&str> = sheared.split(',').collect();
+    let (step, t_branch) = (fields[0].to_owned(), fields[1].parse::<f64>().expect("t"));
+    let from = parent.join("checkpoints").join(fields[4]);
+    let from = from.to_str().expect("utf-8");
+    let branch = |name: &str, sets: &[&str]| {
+        let out = scratch(name);
+        let mut args = vec![
+            "run".to_owned(),
+            "--from".to_owned(),
+            from.to_owned(),
+            "--out".to_owned(),
+        ];
+        args.push(out.to_str().expect("utf-8").to_owned());
+        for set in sets {
+            args.push("--set".to_owned());
+            args.push((*set).to_owned());
+        }
+        (
+            command().args(&args).output().expect("the command runs"),
+            out,
+        )
+    };
+    let rows = |out: &PathBuf| -> Vec<Vec<String>> {
+        std::fs::read_to_string(out.join("timeseries.csv"))
+            .expect("timeseries")
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').map(str::to_owned).collect())
+            .collect()
+    };
+    // A gentler slope holds the slope where it is; unheated, the heat stops growing;
+    // t_max counts from the branch.
+    let (held, out) = branch(
+        "held",
+        &[
+            "loading.slope_deg=10",
+            "water.heating=false",
+            "time.t_max_s=0.001",
+        ],
+    );
+    assert!(
+        held.status.success(),
+        "{}",
+        String::from_utf8_lossy(&held.stderr)
+    );
+    let summary: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).expect("summary"))
+            .expect("json");
+    assert_eq!(
+        summary["parent"][1].as_u64().map(|s| s.to_string()),
+        Some(step.clone())
+    );
+    assert!(
+        summary["parent"][0]
+            .as_str()
+            .expect("name")
+            .ends_with("parent")
+    );
+    assert_eq!(
+        summary["config"]["loading"]["slope_deg"].as_f64(),
+        Some(30.0)
+    );
+    let r = rows(&out);
+    let (first, last) = (&r[0], &r[r.len() - 1]);
+    let t_last: f64 = last[0].parse().expect("t");
+    assert!(
+        (t_last - t_branch - 0.001).abs() < 2e-6,
+        "{t_branch} → {t_last}"
+    );
+    assert_eq!(first[23], last[23], "the heat grew without heating");
+    // A steeper slope is tilted to.
+    let (steeper, out) = branch("steeper", &["loading.slope_deg=35", "time.t_max_s=0.0005"]);
+    assert!(
+        steeper.status.success(),
+        "{}",
+        String::from_utf8_lossy(&steeper.stderr)
+    );
+    let r = rows(&out);
+    assert_eq!(r[r.len() - 1][2].parse::<f64>().expect("slope"), 35.0);
+    // Anything else is refused by name.
+    let (refused, out) = branch("refused", &["packing.layers=4"]);
+    assert!(!refused.status.success());
+    assert!(String::from_utf8_lossy(&refused.stderr).contains("not packing.layers"));
+    assert!(!out.join("timeseries.csv").exists());
+    for name in ["parent", "held", "steeper", "refused"] {
+        let _ = std::fs::remove_dir_all(scratch(name));
+    }
+}
