@@ -6,14 +6,15 @@
 //! configuration with the paper's Table 1 as its defaults, [`packing`] the grains and
 //! rough faces from a Voronoi tessellation, [`water`] the undrained pore water that
 //! turns the engine's heat and pore volume into its pressure, [`run`] the protocol
-//! that drives them step by step, [`output`] the run's files and [`figures`] its SVG
-//! figures. The `shearband`
+//! that drives them step by step, [`output`] the run's files, [`figures`] its SVG
+//! figures and [`frames`] its VTK frames. The `shearband`
 //! command runs one band (`shearband run --out DIR [--config F] [--set K=V ...]`) or
 //! writes a packing's mesh (`shearband mesh`).
 #![warn(missing_docs)]
 
 pub mod config;
 pub mod figures;
+pub mod frames;
 pub mod output;
 pub mod packing;
 pub mod run;

@@ -361,6 +361,8 @@ fn drive(
     let checkpoint_every = config.output.checkpoint_every_steps;
     let mut last_log = Instant::now();
     let progress = Progress::new(config.time.t_max_s);
+    let frame_every = config.output.frame_every_steps;
+    let mut frames = shearband::frames::Frames::resume(out, run.state().time_s());
     let mut sampled_at = None;
     let mut last_slope = 0.0;
     // A first Ctrl-C asks for a checkpoint and a clean stop; the handler only sets a flag.
@@ -380,6 +382,11 @@ fn drive(
             series.write(&sample).context("writing timeseries.csv")?;
             rows += 1;
             sampled_at = Some(steps);
+        }
+        if frame_every > 0 && steps % frame_every == 0 {
+            frames
+                .write(out, run.state())
+                .context("writing a VTK frame")?;
         }
         let interrupted = INTERRUPTED.load(Ordering::Relaxed);
         let slope = run.slope_deg();

@@ -409,3 +409,40 @@ fn a_run_branches_from_a_checkpoint_with_only_the_allowed_changes() {
         let _ = std::fs::remove_dir_all(scratch(name));
     }
 }
+
+#[test]
+fn a_run_writes_vtk_frames_that_list_its_grains() {
+    let out = scratch("frames");
+    let args = small_run_args(
+        out.to_str().expect("utf-8"),
+        &["time.t_max_s=0.001", "output.frame_every_steps=20000"],
+    );
+    let done = command().args(&args).output().expect("the command runs");
+    assert!(
+        done.status.success(),
+        "{}",
+        String::from_utf8_lossy(&done.stderr)
+    );
+    let pvd = std::fs::read_to_string(out.join("frames.pvd")).expect("frames.pvd");
+    let files: Vec<&str> = pvd
+        .lines()
+        .filter_map(|l| l.split("file=\"").nth(1)?.split('"').next())
+        .collect();
+    assert!(files.len() >= 2, "{pvd}");
+    for file in files {
+        let vtp = std::fs::read_to_string(out.join(file)).expect("a frame");
+        // 3 layers × 12 columns of grains, each a polygon with a velocity and a force.
+        assert!(vtp.contains("NumberOfPolys=\"36\""), "{file}");
+        let array = |name: &str| -> usize {
+            let start = vtp.find(&format!("Name=\"{name}\"")).expect("the array");
+            let body = &vtp[start..];
+            let text =
+                &body[body.find('>').expect("tag") + 1..body.find("</DataArray>").expect("end")];
+            text.split_whitespace().count()
+        };
+        assert_eq!(array("velocity"), 3 * 36);
+        assert_eq!(array("contact_force"), 3 * 36);
+        assert_eq!(array("offsets"), 36);
+    }
+    let _ = std::fs::remove_dir_all(&out);
+}
