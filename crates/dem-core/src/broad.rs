@@ -153,7 +153,8 @@ pub(crate) fn rebuild(state: &mut State, params: &Params) {
     for pair in &mut pairs {
         while old_iter.next_if(|o| o.key() < pair.key()).is_some() {}
         if let Some(o) = old_iter.next_if(|o| o.key() == pair.key()) {
-            pair.inherit(o);
+            // The same pair: its whole record, history included, carries over.
+            *pair = o.clone();
         }
     }
     state.pairs = pairs;

@@ -142,11 +142,6 @@ impl Pair {
     pub(crate) fn key(&self) -> (u32, u32, i64) {
         (self.a, self.b, self.image)
     }
-
-    /// Copies the contact history of `old` (the same pair before a rebuild).
-    pub(crate) fn inherit(&mut self, old: &Self) {
-        *self = old.clone();
-    }
 }
 
 /// One evaluation's ledger terms for one pair, or summed over pairs (J).

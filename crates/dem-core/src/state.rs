@@ -59,17 +59,27 @@ impl Body {
     /// Translational plus rotational kinetic energy (J); zero for the fixed block.
     #[must_use]
     pub fn kinetic_energy(&self) -> f64 {
-        let translational = if self.mass_kg.is_finite() {
+        self.translational_energy() + self.rotational_energy()
+    }
+
+    /// ½·m·v² (J); zero for a body of infinite mass.
+    #[must_use]
+    pub fn translational_energy(&self) -> f64 {
+        if self.mass_kg.is_finite() {
             0.5 * self.mass_kg * self.velocity.length_squared()
         } else {
             0.0
-        };
-        let rotational = if self.inertia_kg_m2.is_finite() {
+        }
+    }
+
+    /// ½·I·ω² (J); zero for a body that cannot turn.
+    #[must_use]
+    pub fn rotational_energy(&self) -> f64 {
+        if self.inertia_kg_m2.is_finite() {
             0.5 * self.inertia_kg_m2 * self.angular_velocity * self.angular_velocity
         } else {
             0.0
-        };
-        translational + rotational
+        }
     }
 }
 
@@ -168,6 +178,17 @@ pub(crate) struct BodyForces {
     pub(crate) stiffness: f64,
 }
 
+impl BodyForces {
+    /// The force and torque of the last evaluation at excess pressure `p`, with `lift`
+    /// the body's lift per pascal: what a kick applies before gravity or the load.
+    pub(crate) fn at_pressure(&self, p: f64, lift: Vec2) -> (Vec2, f64) {
+        (
+            self.contact + (self.pressure_unit + lift) * p + self.damping,
+            self.contact_torque + self.pressure_unit_torque * p + self.damping_torque,
+        )
+    }
+}
+
 impl State {
     /// Builds the state of `setup` at rest and evaluates its forces once, after checking
     /// the parameters and the a-priori stability of `params.dt_s`
@@ -227,16 +248,7 @@ impl State {
         let mut shapes =
             Vec::with_capacity(n_grains + setup.lower_face.len() + setup.upper_face.len());
         for (i, polygon) in setup.grains.iter().enumerate() {
-            let bounds = polygon.bounding_box();
-            if bounds.max.x - bounds.min.x >= 0.5 * period {
-                return Err(DemError::BadBody {
-                    body: format!("grain {i}"),
-                    reason: format!(
-                        "width {} m is not less than half the period {period} m",
-                        bounds.max.x - bounds.min.x
-                    ),
-                });
-            }
+            check_width(polygon, period, || format!("grain {i}"))?;
             let c = polygon.centroid();
             let (x, image) = wrap(c.x, period);
             let mass = rho_h * polygon.area();
@@ -284,16 +296,7 @@ impl State {
             (&setup.upper_face, n_grains + 1, "upper"),
         ] {
             for (i, polygon) in face.iter().enumerate() {
-                let bounds = polygon.bounding_box();
-                if bounds.max.x - bounds.min.x >= 0.5 * period {
-                    return Err(DemError::BadBody {
-                        body: format!("{name} face polygon {i}"),
-                        reason: format!(
-                            "width {} m is not less than half the period {period} m",
-                            bounds.max.x - bounds.min.x
-                        ),
-                    });
-                }
+                check_width(polygon, period, || format!("{name} face polygon {i}"))?;
                 shapes.push(Shape::new(polygon.clone(), body));
             }
         }
@@ -430,6 +433,17 @@ impl State {
         &self.bodies[self.bodies.len() - 1]
     }
 
+    /// The lift per pascal on body `i`: `L·h·ŷ` on the upper block's face (the integral
+    /// of the excess pressure over its whole jagged face; the wetted-sides reading takes
+    /// the dried parts off through the contacts' pulls), zero elsewhere.
+    pub(crate) fn lift_unit(&self, params: &Params, i: usize) -> Vec2 {
+        if i == self.upper_index() {
+            Vec2::new(0.0, self.period_m * params.thickness_m)
+        } else {
+            Vec2::ZERO
+        }
+    }
+
     /// The index of the upper block among [`State::bodies`].
     pub(crate) fn upper_index(&self) -> usize {
         self.bodies.len() - 1
@@ -461,12 +475,7 @@ impl State {
     /// wetted-sides reading the pulls `p·h·|S|` across its contacts.
     #[must_use]
     pub fn pressure_force(&self, params: &Params, i: usize, excess_pressure_pa: f64) -> Vec2 {
-        let lift = if i == self.upper_index() {
-            Vec2::new(0.0, self.period_m * params.thickness_m)
-        } else {
-            Vec2::ZERO
-        };
-        (self.forces[i].pressure_unit + lift) * excess_pressure_pa
+        (self.forces[i].pressure_unit + self.lift_unit(params, i)) * excess_pressure_pa
     }
 
     /// Sets grain `i`'s velocity (m/s) and angular velocity (rad/s), between steps; the
@@ -536,12 +545,7 @@ impl State {
     #[must_use]
     pub fn kinetic_energy_parts(&self) -> (f64, f64) {
         self.bodies.iter().fold((0.0, 0.0), |(t, r), b| {
-            let rotational = if b.inertia_kg_m2.is_finite() {
-                0.5 * b.inertia_kg_m2 * b.angular_velocity * b.angular_velocity
-            } else {
-                0.0
-            };
-            (t + b.kinetic_energy() - rotational, r + rotational)
+            (t + b.translational_energy(), r + b.rotational_energy())
         })
     }
 
@@ -636,6 +640,24 @@ impl Shape {
             bound_m,
         }
     }
+}
+
+/// Refuses a polygon as wide as half the period or wider: it could not be told from its
+/// own periodic image. `body` names it in the error.
+fn check_width(
+    polygon: &ConvexPolygon,
+    period: f64,
+    body: impl FnOnce() -> String,
+) -> Result<(), DemError> {
+    let bounds = polygon.bounding_box();
+    let width = bounds.max.x - bounds.min.x;
+    if width >= 0.5 * period {
+        return Err(DemError::BadBody {
+            body: body(),
+            reason: format!("width {width} m is not less than half the period {period} m"),
+        });
+    }
+    Ok(())
 }
 
 /// `x` wrapped into `[0, period)`, with the number of periods taken off.

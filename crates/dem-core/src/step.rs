@@ -211,28 +211,15 @@ fn check_input(input: &StepInput) -> Result<(), DemError> {
 /// and damping forces at the step's pressure, plus gravity (grains) or the load (the
 /// free upper block).
 fn kick_force(params: &Params, state: &State, input: &StepInput, i: usize) -> (Vec2, f64) {
-    let f = &state.forces[i];
     let body = &state.bodies[i];
-    let p = input.excess_pressure_pa;
-    let mut force = f.contact + (f.pressure_unit + lift_unit(params, state, i)) * p + f.damping;
-    let torque = f.contact_torque + f.pressure_unit_torque * p + f.damping_torque;
+    let lift = state.lift_unit(params, i);
+    let (mut force, torque) = state.forces[i].at_pressure(input.excess_pressure_pa, lift);
     match body.kind {
         BodyKind::Grain => force += params.gravity() * body.mass_kg,
         BodyKind::UpperBlock => force += input.upper.load(),
         BodyKind::LowerBlock => {}
     }
     (force, torque)
-}
-
-/// The lift per pascal on body `i`: `L·h·ŷ` on the upper block's face (the integral of
-/// the excess pressure over its whole jagged face; the wetted-sides reading takes the
-/// dried parts off through the contacts' pulls), zero elsewhere.
-fn lift_unit(params: &Params, state: &State, i: usize) -> Vec2 {
-    if i == state.upper_index() {
-        Vec2::new(0.0, state.period_m * params.thickness_m)
-    } else {
-        Vec2::ZERO
-    }
 }
 
 /// Which of body `i`'s x and y move under its forces.
@@ -260,8 +247,8 @@ fn kick(params: &Params, state: &mut State, input: &StepInput, h: f64) {
     let forces = &state.forces;
     map_chunks(&mut state.bodies[..n_grains], |first, chunk| {
         for (body, f) in chunk.iter_mut().zip(&forces[first..]) {
-            let force = f.contact + f.pressure_unit * p + f.damping + g * body.mass_kg;
-            let torque = f.contact_torque + f.pressure_unit_torque * p + f.damping_torque;
+            let (force, torque) = f.at_pressure(p, Vec2::ZERO);
+            let force = force + g * body.mass_kg;
             body.velocity += force * (body.inv_mass * h);
             body.angular_velocity += torque * body.inv_inertia * h;
         }
@@ -312,7 +299,7 @@ fn drift(params: &Params, state: &mut State, input: &StepInput, tau: f64) {
     let dx = state.bodies[upper].velocity * tau;
     let f = state.forces[upper];
     let (force, _) = kick_force(params, state, input, upper);
-    let lift = lift_unit(params, state, upper);
+    let lift = state.lift_unit(params, upper);
     let ledger = &mut state.ledger;
     ledger.gravity_work_j += gravity;
     ledger.load_work_j += input.upper.load().dot(dx);
