@@ -6,7 +6,7 @@ use crate::constants::{P_MAX, P_MIN, PC, RHOC, T_13, T_25, T_B23_MAX, T_MAX, T_M
 use crate::error::{Error, Pair, Quantity, finite, in_range};
 use crate::point::Point;
 use crate::region3::{self, DensityError};
-use crate::saturation::CRITICAL_BAND_K;
+use crate::saturation::{CRITICAL_BAND_K, Phases};
 use crate::state::{Region, State};
 use crate::{backward, region1, region2, region4, region5, saturation};
 
@@ -237,9 +237,15 @@ impl State {
     /// # }
     /// ```
     pub fn from_tx(t: f64, x: f64) -> Result<State, Error> {
+        State::tx_near(t, x, None)
+    }
+
+    /// [`State::from_tx`], the saturated densities solved from `near` where it lies close
+    /// (`saturation::at_temperature_near`).
+    pub(crate) fn tx_near(t: f64, x: f64, near: Option<&Phases>) -> Result<State, Error> {
         let t = in_range(Quantity::Temperature, t, T_MIN, TC)?;
         let x = in_range(Quantity::Quality, x, 0.0, 1.0)?;
-        let sat = saturation::at_temperature(t)?;
+        let sat = saturation::at_temperature_near(t, near)?;
         Ok(State::mixture(&sat, x, 0))
     }
 
@@ -262,6 +268,12 @@ impl State {
     /// # }
     /// ```
     pub fn from_px(p: f64, x: f64) -> Result<State, Error> {
+        State::px_near(p, x, None)
+    }
+
+    /// [`State::from_px`], the saturated densities solved from `near` where it lies close
+    /// (`saturation::at_pressure_near`).
+    pub(crate) fn px_near(p: f64, x: f64, near: Option<&Phases>) -> Result<State, Error> {
         let p = in_range(
             Quantity::Pressure,
             p,
@@ -269,7 +281,7 @@ impl State {
             region4::p_sat(TC),
         )?;
         let x = in_range(Quantity::Quality, x, 0.0, 1.0)?;
-        let sat = saturation::at_pressure(p)?;
+        let sat = saturation::at_pressure_near(p, near)?;
         Ok(State::mixture(&sat, x, 0))
     }
 

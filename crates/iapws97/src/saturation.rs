@@ -53,6 +53,12 @@ pub(crate) fn at_temperature(t: f64) -> Result<Saturation, Error> {
 /// saturated liquid's enthalpy changes by 1e8 J/(kg·K): enough to put a state made from
 /// (T, x) outside the two-phase range computed from its own pressure.
 pub(crate) fn at_pressure(p: f64) -> Result<Saturation, Error> {
+    let (t, dpdt) = t_at_pressure(p);
+    build(t, p, dpdt)
+}
+
+/// T_s(`p`) as [`at_pressure`] takes it, with dp_s/dT there.
+fn t_at_pressure(p: f64) -> (f64, f64) {
     let t = region4::t_sat(p).clamp(crate::constants::T_MIN, TC);
     let (p_t, dpdt) = region4::p_sat_and_slope(t);
     let t = if dpdt > 0.0 {
@@ -61,7 +67,7 @@ pub(crate) fn at_pressure(p: f64) -> Result<Saturation, Error> {
         t
     };
     let (_, dpdt) = region4::p_sat_and_slope(t);
-    build(t, p, dpdt)
+    (t, dpdt)
 }
 
 fn build(t: f64, p: f64, dpdt: f64) -> Result<Saturation, Error> {
@@ -89,10 +95,85 @@ fn build(t: f64, p: f64, dpdt: f64) -> Result<Saturation, Error> {
             iterations: edge.iterations,
         });
     }
-    if let Some(sat) = settled(t, p, dpdt) {
+    if let Some(sat) = settled(t, p, dpdt, region3::saturated_density_guess(t)) {
         return Ok(sat);
     }
     solved(t, p, dpdt)
+}
+
+/// The saturated phases of a mixture above 623.15 K, kept in its [`State`] to start the
+/// next density solve near it: each phase's specific volume and its slope along the
+/// saturation line, (∂v/∂T)_p + (∂v/∂p)_T·dp_s/dT, at the mixture's T.
+///
+/// [`State`]: crate::State
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Phases {
+    t: f64,
+    /// v′ and v″, m³/kg.
+    v: [f64; 2],
+    /// dv′/dT and dv″/dT along the line, m³/(kg·K).
+    slope: [f64; 2],
+}
+
+/// How far (K) from a kept [`Phases`] its densities start the solve. The linear
+/// prediction from them is off by about ½ (d²ρ/dT²)·ΔT²: 1.1e-5 of ρ at 640 K and 3e-4 at
+/// T_c − 1 K for 0.1 K, 1e-9 and 3e-8 for 1 mK, where the auxiliary densities are off by
+/// 8e-4 and 9e-3. From 1 mK away each phase's Newton settles in one step (two near
+/// T_c − 1 K) in place of three or four.
+const NEAR_K: f64 = 0.1;
+
+impl Saturation {
+    /// The phases to keep for a later solve near `self.t`: above 623.15 K and 1 K below
+    /// T_c (where the warm mixtures stop, see `T_MIXTURE_MAX` in `warm.rs`); `None` where
+    /// no density is solved for, or the isotherm flattens towards C.
+    pub(crate) fn phases(&self) -> Option<Phases> {
+        let (l, g) = (&self.liquid, &self.vapour);
+        let along = |pt: &Point| along_line(pt, self.dpdt).0;
+        (T_13 < self.t && self.t <= TC - 1.0).then(|| Phases {
+            t: self.t,
+            v: [l.v, g.v],
+            slope: [along(l), along(g)],
+        })
+    }
+}
+
+impl Phases {
+    /// Starting densities (liquid, vapour) in kg/m³ at `t` from the kept phases, each
+    /// phase's v moved along its slope; `None` unless `t` is within [`NEAR_K`] of the kept
+    /// T and inside the kept phases' own range.
+    fn starts(&self, t: f64) -> Option<(f64, f64)> {
+        let dt = t - self.t;
+        let near = dt.abs() <= NEAR_K && T_13 < t && t <= TC - 1.0;
+        let rho = |k: usize| 1.0 / (self.v[k] + self.slope[k] * dt);
+        near.then(|| (rho(0), rho(1)))
+    }
+}
+
+/// [`at_temperature`], with the density solve started from `near` where it lies within
+/// [`NEAR_K`]: the same saturated phases, to the round-off both solves stop at (see
+/// [`settled`]), not always the same bits, as Newton's last iterate depends on its start.
+pub(crate) fn at_temperature_near(t: f64, near: Option<&Phases>) -> Result<Saturation, Error> {
+    let (p, dpdt) = region4::p_sat_and_slope(t);
+    build_near(t, p, dpdt, near)
+}
+
+/// [`at_pressure`], with the density solve started from `near` as
+/// [`at_temperature_near`]'s.
+pub(crate) fn at_pressure_near(p: f64, near: Option<&Phases>) -> Result<Saturation, Error> {
+    let (t, dpdt) = t_at_pressure(p);
+    build_near(t, p, dpdt, near)
+}
+
+fn build_near(t: f64, p: f64, dpdt: f64, near: Option<&Phases>) -> Result<Saturation, Error> {
+    // `starts` holds t inside (623.15 K, T_c − 1 K], where `build` would call `settled`
+    // too; where the start from `near` does not settle, `build` starts afresh.
+    let hinted = near
+        .and_then(|near| near.starts(t))
+        .and_then(|starts| settled(t, p, dpdt, starts));
+    match hinted {
+        Some(sat) => Ok(sat),
+        None => build(t, p, dpdt),
+    }
 }
 
 /// The saturated phases at `t` above 623.15 K by the bracketing Newton solve of
@@ -135,14 +216,16 @@ const MAX_STEPS: u32 = 12;
 const SETTLED_STEP: f64 = 1e-8;
 
 /// The saturated phases at `t` above 623.15 K (and below the critical bridge) by Newton on
-/// R7-97 Eq. 28 from a close start, or `None` where that does not settle to round-off.
+/// R7-97 Eq. 28 from `starts` (liquid, vapour; kg/m³), or `None` where that does not
+/// settle to round-off.
 ///
 /// On one isotherm Eq. 28's pressure is a polynomial in δ, p = ρc R T δ (n₁ + Σ a_I δ^I)
 /// ([`Isotherm`]): built once for both phases, it costs a few multiplications a step where
-/// the full equation costs its 39 terms with every derivative. Newton on it starts from the
-/// auxiliary saturated densities ([`region3::saturated_density_guess`]; SR5-05's v(p_s, T)
-/// would be closer, 1e-5 below 643 K, but one evaluation of it costs 130–280 ns here, more
-/// than this whole solve).
+/// the full equation costs its 39 terms with every derivative. Cold, Newton on it starts
+/// from the auxiliary saturated densities ([`region3::saturated_density_guess`];
+/// SR5-05's v(p_s, T) would be closer, 1e-5 below 643 K, but one evaluation of it costs
+/// 130–280 ns here, more than this whole solve); warm, from a nearby mixture's
+/// [`Phases`].
 /// Each phase's full state is then evaluated once, at the density Newton settles on, and
 /// accepted only if it passes the pressure within the equation's own round-off there:
 /// |p₃(ρ, T) − p_s| ≤ ε ρRT (|n₁| + Σ|nᵢ Iᵢ δ^Iᵢ τ^Jᵢ|), ε times the size of the terms
@@ -152,9 +235,9 @@ const SETTLED_STEP: f64 = 1e-8;
 /// equation, so they agree within it. Where a step finds the isotherm not rising, where
 /// Newton has not settled in [`MAX_STEPS`] steps, or where the check fails, the bracketing
 /// solve decides instead.
-fn settled(t: f64, p: f64, dpdt: f64) -> Option<Saturation> {
+fn settled(t: f64, p: f64, dpdt: f64, starts: (f64, f64)) -> Option<Saturation> {
     let isotherm = Isotherm::new(t);
-    let (liquid_start, vapour_start) = region3::saturated_density_guess(t);
+    let (liquid_start, vapour_start) = starts;
     let ([liquid_delta, vapour_delta], iterations) =
         isotherm.newton(p, [liquid_start / RHOC, vapour_start / RHOC])?;
     let liquid = isotherm.check(p, liquid_delta)?;
@@ -355,7 +438,7 @@ mod tests {
         for &t in &ts {
             let (p, dpdt) = region4::p_sat_and_slope(t);
             let bracketed = solved(t, p, dpdt).unwrap();
-            let Some(newton) = settled(t, p, dpdt) else {
+            let Some(newton) = settled(t, p, dpdt, region3::saturated_density_guess(t)) else {
                 declined += 1;
                 continue;
             };
@@ -378,6 +461,72 @@ mod tests {
             "{declined} of {} declined",
             ts.len()
         );
+    }
+
+    /// Started from the phases kept at a nearby T (a step of 1e-6 K to 0.1 K either way),
+    /// the density solve takes fewer steps and settles on the cold solve's densities within
+    /// the round-off both stop at, as `newton_agrees_with_the_bracketing_solve_to_round_off`
+    /// bounds it; beyond 0.1 K, and from a state that keeps no phases, it is the cold solve
+    /// bit for bit.
+    #[test]
+    fn a_start_from_nearby_phases_settles_on_the_cold_densities() {
+        let (mut same, mut n, mut worst) = (0, 0, 0.0f64);
+        let mut t0 = T_13 + 0.01;
+        while t0 <= TC - 1.0 {
+            let phases = at_temperature(t0).unwrap().phases().unwrap();
+            for dt in [-0.09, -1e-3, -1e-6, 1e-6, 1e-3, 0.09] {
+                let t = t0 + dt;
+                if !(T_13 < t && t <= TC - 1.0) {
+                    continue;
+                }
+                let cold = at_temperature(t).unwrap();
+                let warm = at_temperature_near(t, Some(&phases)).unwrap();
+                assert!(
+                    warm.iterations < cold.iterations,
+                    "T = {t}: {} steps from the kept phases, {} cold",
+                    warm.iterations,
+                    cold.iterations
+                );
+                let isotherm = Isotherm::new(t);
+                for (a, b) in [(&warm.liquid, &cold.liquid), (&warm.vapour, &cold.vapour)] {
+                    let dp = (1.0 / a.v - 1.0 / b.v).abs() * a.v / a.kappa_t;
+                    let bound = isotherm.round_off(1.0 / (a.v * RHOC));
+                    assert!(
+                        dp <= 2.0 * bound,
+                        "T = {t}: Δρ·∂p/∂ρ = {dp} Pa, bound {bound} Pa"
+                    );
+                    same += (a.v == b.v) as u32;
+                    n += 1;
+                    worst = worst.max((a.v / b.v - 1.0).abs());
+                }
+                assert_eq!(warm.p, cold.p);
+            }
+            for t in [t0 - 0.11, t0 + 0.11] {
+                let cold = at_temperature(t).unwrap();
+                let far = at_temperature_near(t, Some(&phases)).unwrap();
+                assert_eq!(far.liquid.v.to_bits(), cold.liquid.v.to_bits(), "T = {t}");
+                assert_eq!(far.vapour.v.to_bits(), cold.vapour.v.to_bits(), "T = {t}");
+            }
+            t0 += 0.0737;
+        }
+        println!(
+            "{same} of {n} saturated volumes bit for bit the cold solve's, \
+             the others within {worst:e} of it"
+        );
+        let cold = at_pressure(20e6).unwrap();
+        let none = at_pressure_near(20e6, None).unwrap();
+        assert_eq!(none.liquid.v.to_bits(), cold.liquid.v.to_bits());
+        assert_eq!(none.vapour.v.to_bits(), cold.vapour.v.to_bits());
+        assert_eq!(none.t.to_bits(), cold.t.to_bits());
+    }
+
+    /// Phases are kept only where a density is solved for, and 1 K short of T_c.
+    #[test]
+    fn phases_are_kept_above_62315_k_only() {
+        assert!(at_temperature(T_13).unwrap().phases().is_none());
+        assert!(at_temperature(T_13 + 1e-9).unwrap().phases().is_some());
+        assert!(at_temperature(TC - 1.0).unwrap().phases().is_some());
+        assert!(at_temperature(TC - 0.999).unwrap().phases().is_none());
     }
 
     /// At 623.15 K the region-3 phases meet the region-1 liquid and the region-2 vapour

@@ -4,7 +4,7 @@
 use std::fmt;
 
 use crate::point::Point;
-use crate::saturation::Saturation;
+use crate::saturation::{Phases, Saturation};
 
 /// A region of IAPWS-IF97 (R7-97 Figure 1).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -59,7 +59,11 @@ impl fmt::Display for Region {
 /// # Ok(())
 /// # }
 /// ```
-#[derive(Debug, Clone, Copy, PartialEq)]
+//
+// `Debug` and `PartialEq` are written out below (as derived, without `phases`), and serde
+// skips `phases`: a start for a later solve, not a property, it leaves the state's
+// equality, its printed form and its serialized form as they were.
+#[derive(Clone, Copy)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct State {
     region: Region,
@@ -77,6 +81,53 @@ pub struct State {
     alpha_v: Option<f64>,
     kappa_t: Option<f64>,
     iterations: u32,
+    /// A mixture's saturated phases above 623.15 K, where they come from a density solve:
+    /// the start [`State::from_pair_warm`] gives the next one. `None` for a single phase,
+    /// a mixture below 623.15 K or within 1 K of T_c, and a deserialized state.
+    #[cfg_attr(feature = "serde", serde(skip))]
+    phases: Option<Phases>,
+}
+
+impl fmt::Debug for State {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_struct("State")
+            .field("region", &self.region)
+            .field("p", &self.p)
+            .field("t", &self.t)
+            .field("v", &self.v)
+            .field("u", &self.u)
+            .field("h", &self.h)
+            .field("s", &self.s)
+            .field("cv", &self.cv)
+            .field("dpdt_v", &self.dpdt_v)
+            .field("x", &self.x)
+            .field("cp", &self.cp)
+            .field("w", &self.w)
+            .field("alpha_v", &self.alpha_v)
+            .field("kappa_t", &self.kappa_t)
+            .field("iterations", &self.iterations)
+            .finish()
+    }
+}
+
+impl PartialEq for State {
+    fn eq(&self, other: &State) -> bool {
+        self.region == other.region
+            && self.p == other.p
+            && self.t == other.t
+            && self.v == other.v
+            && self.u == other.u
+            && self.h == other.h
+            && self.s == other.s
+            && self.cv == other.cv
+            && self.dpdt_v == other.dpdt_v
+            && self.x == other.x
+            && self.cp == other.cp
+            && self.w == other.w
+            && self.alpha_v == other.alpha_v
+            && self.kappa_t == other.kappa_t
+            && self.iterations == other.iterations
+    }
 }
 
 impl State {
@@ -98,6 +149,7 @@ impl State {
             alpha_v: Some(pt.alpha_v),
             kappa_t: Some(pt.kappa_t),
             iterations,
+            phases: None,
         }
     }
 
@@ -121,7 +173,13 @@ impl State {
             alpha_v: None,
             kappa_t: None,
             iterations: iterations + sat.iterations,
+            phases: sat.phases(),
         }
+    }
+
+    /// The saturated phases a mixture above 623.15 K keeps, if any (see `phases`).
+    pub(crate) fn phases(&self) -> Option<&Phases> {
+        self.phases.as_ref()
     }
 
     /// The IF97 region of the state.
@@ -193,5 +251,44 @@ impl State {
     /// evaluation in regions 1, 2 and 5).
     pub fn iterations(&self) -> u32 {
         self.iterations
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The kept phases are no part of a state's equality or printed form: the 640 K
+    /// mixture without them equals and prints as itself, and its printed form names the
+    /// fields a derived `Debug` would, in their order.
+    #[test]
+    fn kept_phases_leave_equality_and_debug_unchanged() {
+        let wet = State::from_tx(640.0, 0.5).unwrap();
+        assert!(wet.phases.is_some());
+        let bare = State {
+            phases: None,
+            ..wet
+        };
+        assert_eq!(wet, bare);
+        assert_eq!(format!("{wet:?}"), format!("{bare:?}"));
+        assert_eq!(format!("{wet:#?}"), format!("{bare:#?}"));
+        let printed = format!("{wet:?}");
+        assert!(
+            printed.starts_with("State { region: Four, p: "),
+            "{printed}"
+        );
+        assert!(
+            printed.ends_with(&format!("kappa_t: None, iterations: {} }}", wet.iterations)),
+            "{printed}"
+        );
+        assert!(!printed.contains("phases"), "{printed}");
+        // And a field that differs still tells states apart.
+        assert_ne!(
+            wet,
+            State {
+                h: wet.h + 1.0,
+                ..wet
+            }
+        );
     }
 }

@@ -370,7 +370,7 @@ fn hs_mixture_warm(h: f64, s: f64, warm: &State) -> Option<State> {
         if !(T_MIN < t && t <= T_MIXTURE_MAX) {
             return None;
         }
-        let sat = saturation::at_temperature(t).ok()?;
+        let sat = saturation::at_temperature_near(t, warm.phases()).ok()?;
         let (l, g) = (&sat.liquid, &sat.vapour);
         let (dh, ds) = (g.h - l.h, g.s - l.s);
         let (x_h, x_s) = ((h - l.h) / dh, (s - l.s) / ds);
@@ -398,14 +398,14 @@ fn mixture_warm(a: (Prop, f64), b: (Prop, f64), warm: &State) -> Option<State> {
             if !(crate::region4::p_sat(T_MIN) <= p && p <= PC * (1.0 - 1e-3)) {
                 return None;
             }
-            saturation::at_pressure(p).ok()?
+            saturation::at_pressure_near(p, warm.phases()).ok()?
         }
         (Prop::T, _) => {
             let t = a.1;
             if !(T_MIN <= t && t <= T_MIXTURE_MAX) {
                 return None;
             }
-            saturation::at_temperature(t).ok()?
+            saturation::at_temperature_near(t, warm.phases()).ok()?
         }
         (Prop::H, Prop::S) => return hs_mixture_warm(a.1, b.1, warm),
         _ => return None,
@@ -504,7 +504,16 @@ impl State {
     /// above 277.5 K, its (p,v) above 300 K, a mixture's (T,h) above the liquid's h at
     /// 100 MPa. Everywhere else, and wherever Newton does not settle in 8 steps, the
     /// pair's general solve runs, so an ambiguity or a bound is reported as there. (u,v)
-    /// is [`State::from_uv_warm`]; (p,T), (p,x) and (T,x) need no start.
+    /// is [`State::from_uv_warm`]; (p,T) needs no start, and (p,x) and (T,x) none but the
+    /// saturated densities'.
+    ///
+    /// A mixture above 623.15 K (and 1 K below T_c) keeps its saturated phases' densities,
+    /// which its equality, printed and serialized forms leave out: from it, every pair
+    /// that stays a mixture within 0.1 K starts the density solve for the phases (Newton
+    /// on R7-97 Eq. 28 at p_s(T)) from them, moved along the saturation line, in place of
+    /// the auxiliary densities the cold solve starts from. Both are accepted by the same
+    /// round-off test of Eq. 28's pressure, so they agree to that round-off (not always to
+    /// the bit: Newton's last iterate depends on its start).
     ///
     /// # Errors
     /// As [`State::from_pair`].
@@ -533,7 +542,9 @@ impl State {
     ) -> Result<State, Error> {
         match pair {
             Pair::UV => State::from_uv_warm(first, second, warm),
-            Pair::PT | Pair::PX | Pair::TX => State::from_pair(pair, first, second),
+            Pair::PT => State::from_pt(first, second),
+            Pair::PX => State::px_near(first, second, warm.phases()),
+            Pair::TX => State::tx_near(first, second, warm.phases()),
             _ => match warm_attempt(pair, first, second, warm) {
                 Some(state) => Ok(state),
                 None => State::from_pair(pair, first, second),
@@ -638,5 +649,49 @@ mod tests {
             }
         }
         assert!(taken >= 89, "{taken}");
+    }
+
+    /// From the 640 K mixture, one step away, every pair that stays a mixture starts its
+    /// density solve from the phases the mixture keeps: one Newton step a phase (the cold
+    /// solve takes three) and the cold solve's state to its round-off. (h,s) adds its
+    /// Newton steps in T, each a saturation evaluation started from the kept phases.
+    #[test]
+    fn the_640_k_mixture_starts_its_density_solve_from_its_phases() {
+        let wet = State::from_tx(640.0, 0.5).unwrap();
+        assert!(wet.phases().is_some());
+        assert!(State::from_tx(600.0, 0.5).unwrap().phases().is_none());
+        assert!(State::from_pt(20e6, 640.0).unwrap().phases().is_none());
+        let x_step = |state: &State, first: f64| (first, state.x().unwrap() + 1e-6);
+        let cases = PAIRS
+            .iter()
+            .map(|&pair| (pair, stepped(pair, &wet)))
+            .chain([
+                (Pair::PX, x_step(&wet, wet.p() * (1.0 + 1e-6))),
+                (Pair::TX, x_step(&wet, wet.t() + 1e-3)),
+            ]);
+        for (pair, (a, b)) in cases {
+            let cold = State::from_pair(pair, a, b).unwrap();
+            let warm = State::from_pair_warm(pair, a, b, &wet).unwrap();
+            assert_eq!(warm.region(), Region::Four, "{pair:?}");
+            assert!(warm.phases().is_some(), "{pair:?}");
+            let newton_t = if pair == Pair::HS { 3 } else { 0 };
+            assert!(
+                warm.iterations() <= 2 + newton_t && cold.iterations() >= 6,
+                "{pair:?}: {} iterations warm, {} cold",
+                warm.iterations(),
+                cold.iterations()
+            );
+            assert!(
+                (warm.t() - cold.t()).abs() <= 1e-9,
+                "{pair:?}: {warm:?} {cold:?}"
+            );
+            assert!((warm.p() / cold.p() - 1.0).abs() <= 1e-12, "{pair:?}");
+            assert!(
+                (warm.x().unwrap() - cold.x().unwrap()).abs() <= 1e-10,
+                "{pair:?}"
+            );
+            assert!((warm.v() / cold.v() - 1.0).abs() <= 1e-11, "{pair:?}");
+            assert!((warm.h() / cold.h() - 1.0).abs() <= 1e-12, "{pair:?}");
+        }
     }
 }

@@ -147,6 +147,20 @@ proptest! {
         }
     }
 
+    /// One step from a mixture above 623.15 K, whose kept saturated densities start the
+    /// density solve of every pair that stays a mixture nearby.
+    #[test]
+    fn a_step_from_a_mixture_above_62315_k(
+        warm in (T_13..TC, 0.0..=1.0f64)
+            .prop_filter_map("out of range", |(t, x)| State::from_tx(t, x).ok()),
+        d in step(),
+    ) {
+        for pair in PAIRS {
+            let (a, b) = stepped(pair, &warm, d);
+            agree(pair, a, b, &warm)?;
+        }
+    }
+
     /// A far jump: the warm state and the target are unrelated states.
     #[test]
     fn a_jump_between_unrelated_states(warm in any_state(), target in any_state()) {
