@@ -90,43 +90,81 @@ pub struct State {
 
 impl fmt::Debug for State {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        // Destructured, so that a new field cannot be left out unnoticed.
+        let State {
+            region,
+            p,
+            t,
+            v,
+            u,
+            h,
+            s,
+            cv,
+            dpdt_v,
+            x,
+            cp,
+            w,
+            alpha_v,
+            kappa_t,
+            iterations,
+            phases: _,
+        } = self;
         f.debug_struct("State")
-            .field("region", &self.region)
-            .field("p", &self.p)
-            .field("t", &self.t)
-            .field("v", &self.v)
-            .field("u", &self.u)
-            .field("h", &self.h)
-            .field("s", &self.s)
-            .field("cv", &self.cv)
-            .field("dpdt_v", &self.dpdt_v)
-            .field("x", &self.x)
-            .field("cp", &self.cp)
-            .field("w", &self.w)
-            .field("alpha_v", &self.alpha_v)
-            .field("kappa_t", &self.kappa_t)
-            .field("iterations", &self.iterations)
+            .field("region", region)
+            .field("p", p)
+            .field("t", t)
+            .field("v", v)
+            .field("u", u)
+            .field("h", h)
+            .field("s", s)
+            .field("cv", cv)
+            .field("dpdt_v", dpdt_v)
+            .field("x", x)
+            .field("cp", cp)
+            .field("w", w)
+            .field("alpha_v", alpha_v)
+            .field("kappa_t", kappa_t)
+            .field("iterations", iterations)
             .finish()
     }
 }
 
 impl PartialEq for State {
     fn eq(&self, other: &State) -> bool {
-        self.region == other.region
-            && self.p == other.p
-            && self.t == other.t
-            && self.v == other.v
-            && self.u == other.u
-            && self.h == other.h
-            && self.s == other.s
-            && self.cv == other.cv
-            && self.dpdt_v == other.dpdt_v
-            && self.x == other.x
-            && self.cp == other.cp
-            && self.w == other.w
-            && self.alpha_v == other.alpha_v
-            && self.kappa_t == other.kappa_t
-            && self.iterations == other.iterations
+        // Destructured, so that a new field cannot be left out unnoticed.
+        let State {
+            region,
+            p,
+            t,
+            v,
+            u,
+            h,
+            s,
+            cv,
+            dpdt_v,
+            x,
+            cp,
+            w,
+            alpha_v,
+            kappa_t,
+            iterations,
+            phases: _,
+        } = self;
+        *region == other.region
+            && *p == other.p
+            && *t == other.t
+            && *v == other.v
+            && *u == other.u
+            && *h == other.h
+            && *s == other.s
+            && *cv == other.cv
+            && *dpdt_v == other.dpdt_v
+            && *x == other.x
+            && *cp == other.cp
+            && *w == other.w
+            && *alpha_v == other.alpha_v
+            && *kappa_t == other.kappa_t
+            && *iterations == other.iterations
     }
 }
 
