@@ -14,7 +14,7 @@ use crate::constants::{
 use crate::error::{Bound, Error, Pair, Quantity, finite};
 use crate::pairs::{Side, check_pressure, single_phase_on};
 use crate::point::Point;
-use crate::saturation::{self, Saturation};
+use crate::saturation::{self, Phases, Saturation};
 use crate::solve::{self, Outcome, Tolerance};
 use crate::state::{Region, State};
 use crate::{backward, region1, region2, region3, region4, region5};
@@ -466,10 +466,12 @@ fn in_region(region: Region, p: f64, t: f64) -> bool {
 }
 
 /// The two-phase (u, v) solve in T on [273.15 K, T_c] from `t0`; `None` unless the
-/// result is a mixture (0 ≤ x ≤ 1).
-fn uv_mixture(u: f64, v: f64, t0: f64) -> Option<State> {
+/// result is a mixture (0 ≤ x ≤ 1). Above 623.15 K each saturation's density solve starts
+/// from the phases `near` keeps (a warm mixture's), where they lie close; with `None`, or
+/// below 623.15 K where no density is solved for, every step is the cold one.
+fn uv_mixture(u: f64, v: f64, t0: f64, near: Option<&Phases>) -> Option<State> {
     let outcome = solve::increasing(T_MIN, TC, t0, OUTER_TOL, |t| {
-        let sat = saturation::at_temperature(t)?;
+        let sat = saturation::at_temperature_near(t, near)?;
         let x = sat.quality_at_volume(v);
         let scale = u.abs().max(R * t);
         Ok::<_, Error>(((sat.u(x) - u) / scale, sat.cv(x) / scale, (sat, x)))
@@ -527,7 +529,7 @@ fn uv_region3(u: f64, v: f64, t0: f64) -> Option<State> {
 fn uv_near_boundary(u: f64, v: f64, t: f64) -> Option<State> {
     let gas_p0 = (R * t / v).min(P_MAX);
     uv_region3(u, v, t.clamp(T_13, T_B23_MAX))
-        .or_else(|| uv_mixture(u, v, t.min(TC)))
+        .or_else(|| uv_mixture(u, v, t.min(TC), None))
         .or_else(|| uv_in_gibbs_region(Region::Two, u, v, gas_p0, t))
         .or_else(|| uv_in_gibbs_region(Region::One, u, v, region4::p_sat(t.min(T_13)), t))
         .or_else(|| uv_in_gibbs_region(Region::Five, u, v, gas_p0, t))
@@ -586,13 +588,12 @@ fn uv_guess(u: f64, v: f64) -> Option<State> {
 fn uv_warm(u: f64, v: f64, warm: &State) -> Option<State> {
     let (p0, t0) = predict(warm, u, v);
     match warm.region() {
-        Region::One => {
-            uv_in_gibbs_region(Region::One, u, v, p0, t0).or_else(|| uv_mixture(u, v, warm.t()))
-        }
+        Region::One => uv_in_gibbs_region(Region::One, u, v, p0, t0)
+            .or_else(|| uv_mixture(u, v, warm.t(), None)),
         Region::Two => uv_in_gibbs_region(Region::Two, u, v, p0, t0),
         Region::Five => uv_in_gibbs_region(Region::Five, u, v, p0, t0),
         Region::Three => uv_region3(u, v, predict_t(warm, u, v)),
-        Region::Four => uv_mixture(u, v, predict_t(warm, u, v)).or_else(|| {
+        Region::Four => uv_mixture(u, v, predict_t(warm, u, v), warm.phases()).or_else(|| {
             let x = warm.x().unwrap_or(0.0);
             if x < 0.5 && warm.t() <= T_13 {
                 uv_in_gibbs_region(Region::One, u, v, warm.p(), warm.t())
@@ -1706,7 +1707,10 @@ impl State {
     /// solve's; on 623.15 K, where the saturated phases change equation, two mixtures 5 mK
     /// apart). Both have (u,v) to round-off. (The other pairs' warm starts,
     /// [`State::from_pair_warm`], keep clear of the boundaries instead; this one is left as
-    /// it is, as the shearband simulation's results depend on its last bits.)
+    /// it is, as the shearband simulation's results depend on its last bits.) From a
+    /// mixture above 623.15 K, the solve's saturated densities start from the ones `warm`
+    /// keeps (see [`State::from_pair_warm`]): the same states to the density solve's
+    /// round-off, in about half the time; below 623.15 K nothing changes.
     ///
     /// # Errors
     /// As [`State::from_uv`].

@@ -257,7 +257,7 @@
 //! | pair, cold / warm | region 1 | region 2 | region 3 | region 5 | two-phase, 373.15 K; 640 K |
 //! | --- | --- | --- | --- | --- | --- |
 //! | (p,T), seven properties (no start needed) | 73 ns–83 ns | 98 ns–114 ns | 189 ns–274 ns | 37 ns | — |
-//! | (u,v) | 530 ns / 214 ns | 488 ns / 250 ns | 899 ns / 186 ns | 1.57 µs / 146 ns | 4.21 µs / 473 ns; 4.25 µs / 1.09 µs |
+//! | (u,v) | 530 ns / 214 ns | 488 ns / 250 ns | 899 ns / 186 ns | 1.57 µs / 146 ns | 4.21 µs / 473 ns; 4.25 µs / 0.56 µs |
 //! | (T,v) | 427 ns / 226 ns | 688 ns / 274 ns | 179 ns / 108 ns | 271 ns / 166 ns | 193 ns / 328 ns; 326 ns / 253 ns |
 //! | (p,h) | 279 ns / 228 ns | 385 ns / 254 ns | 862 ns / 305 ns | 270 ns / 167 ns | 361 ns / 290 ns; 719 ns / 350 ns |
 //! | (p,s) | 288 ns / 238 ns | 390 ns / 260 ns | 1.12 µs / 207 ns | 300 ns / 172 ns | 390 ns / 290 ns; 675 ns / 350 ns |
@@ -276,7 +276,8 @@
 //! three steps a phase; warm from the densities the warm mixture keeps, moved along the
 //! saturation line, in one. So the 640 K mixtures take 0.24–0.39 µs warm ((h,s) 0.59 µs,
 //! searching T with two saturation evaluations). The warm (u,v) flash in a mixture is a
-//! solve in T along the isochore (0.47 µs at 373.15 K, 1.09 µs at 640 K).
+//! solve in T along the isochore, a saturation per step (0.47 µs at 373.15 K; 0.56 µs at
+//! 640 K, its density solves started from the kept densities too).
 #![warn(missing_docs)]
 
 /// The crate's version, as its manifest gives it (recorded in the outputs that use it).

@@ -329,4 +329,31 @@ mod tests {
             }
         );
     }
+
+    /// The (u,v) flash one simulation step from the 640 K mixture starts its saturation
+    /// density solves from the kept phases: fewer Newton steps than from the same
+    /// mixture without them, and the same state to the density solve's round-off.
+    #[test]
+    fn the_warm_uv_flash_at_640_k_starts_from_the_kept_phases() {
+        let wet = State::from_tx(640.0, 0.5).unwrap();
+        let bare = State {
+            phases: None,
+            ..wet
+        };
+        let (u, v) = (wet.u + 10.0, wet.v * (1.0 + 1e-9));
+        let kept = State::from_uv_warm(u, v, &wet).unwrap();
+        let cold_start = State::from_uv_warm(u, v, &bare).unwrap();
+        assert!(
+            kept.iterations < cold_start.iterations,
+            "{} against {}",
+            kept.iterations,
+            cold_start.iterations
+        );
+        assert!(
+            (kept.t - cold_start.t).abs() <= 1e-9,
+            "{kept:?} {cold_start:?}"
+        );
+        assert!((kept.p / cold_start.p - 1.0).abs() <= 1e-12);
+        assert!((kept.u / u - 1.0).abs() <= 1e-12 && (kept.v / v - 1.0).abs() <= 1e-12);
+    }
 }
