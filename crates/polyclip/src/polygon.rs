@@ -113,6 +113,14 @@ pub struct ConvexPolygon {
     /// least half of it). Rigid motions keep it, scaling scales it;
     /// the hinted overlap sizes its rounding margins by it.
     radius: f64,
+    /// The length of the shortest edge. Rigid motions keep it, scaling scales it; the
+    /// hinted overlap's inside test sizes the rounding margin of its clearance by it.
+    shortest_edge: f64,
+    /// A bound (m) on how far each vertex lies, and each clearance differs, from those of
+    /// an exact similar copy of the polygon as validated: the rounding of the clearances'
+    /// computation and of every rigid motion and scaling since, summed (see
+    /// [`motion_rounding`]). The hinted overlap's inside test allows for it.
+    drift: f64,
 }
 
 impl ConvexPolygon {
@@ -167,12 +175,20 @@ impl ConvexPolygon {
             .iter()
             .map(|&v| (v - centroid).length())
             .fold(0.0, f64::max);
+        let shortest_edge = (0..n)
+            .map(|j| (vertices[(j + 1) % n] - vertices[j]).length())
+            .fold(f64::INFINITY, f64::min);
         Self {
             vertices,
             clearance,
             area,
             centroid,
             radius,
+            shortest_edge,
+            // A clearance is a dot product of a unit normal (within 3ε of its direction and
+            // length) with a difference of vertices no longer than 2·radius, each rounded
+            // by ε/2: off by less than about 11ε·radius.
+            drift: 16.0 * f64::EPSILON * radius,
         }
     }
 
@@ -187,6 +203,18 @@ impl ConvexPolygon {
     #[inline]
     pub(crate) fn radius(&self) -> f64 {
         self.radius
+    }
+
+    /// The length of the shortest edge.
+    #[inline]
+    pub(crate) fn shortest_edge(&self) -> f64 {
+        self.shortest_edge
+    }
+
+    /// The rounding the vertices and clearances carry (see the field's docs).
+    #[inline]
+    pub(crate) fn drift(&self) -> f64 {
+        self.drift
     }
 
     /// The vertices, counter-clockwise.
@@ -278,12 +306,15 @@ impl ConvexPolygon {
     /// The polygon moved by `offset`.
     #[must_use]
     pub fn translated(&self, offset: Vec2) -> Self {
+        let centroid = self.centroid + offset;
         Self {
             vertices: self.vertices.iter().map(|&v| v + offset).collect(),
             clearance: self.clearance.clone(),
             area: self.area,
-            centroid: self.centroid + offset,
+            centroid,
             radius: self.radius,
+            shortest_edge: self.shortest_edge,
+            drift: self.drift + motion_rounding(self.centroid, centroid, self.radius),
         }
     }
 
@@ -291,6 +322,7 @@ impl ConvexPolygon {
     #[must_use]
     pub fn rotated(&self, angle: f64, pivot: Vec2) -> Self {
         let (sin, cos) = angle.sin_cos();
+        let centroid = pivot + (self.centroid - pivot).rotate(cos, sin);
         Self {
             vertices: self
                 .vertices
@@ -299,8 +331,10 @@ impl ConvexPolygon {
                 .collect(),
             clearance: self.clearance.clone(),
             area: self.area,
-            centroid: pivot + (self.centroid - pivot).rotate(cos, sin),
+            centroid,
             radius: self.radius,
+            shortest_edge: self.shortest_edge,
+            drift: self.drift + motion_rounding(self.centroid - pivot, centroid, self.radius),
         }
     }
 
@@ -316,6 +350,8 @@ impl ConvexPolygon {
         out.area = self.area;
         out.centroid = offset + self.centroid.rotate(cos, sin);
         out.radius = self.radius;
+        out.shortest_edge = self.shortest_edge;
+        out.drift = self.drift + motion_rounding(self.centroid, out.centroid, self.radius);
     }
 
     /// The polygon scaled by `factor` about its centroid.
@@ -338,6 +374,9 @@ impl ConvexPolygon {
             area: self.area * factor * factor,
             centroid: c,
             radius: self.radius * factor,
+            shortest_edge: self.shortest_edge * factor,
+            // The old rounding scales; the new includes the clearances' (ε/2 of each).
+            drift: self.drift * factor + motion_rounding(c, c, self.radius * factor),
         })
     }
 }
@@ -354,6 +393,24 @@ impl From<ConvexPolygon> for Vec<Vec2> {
     fn from(polygon: ConvexPolygon) -> Self {
         polygon.vertices
     }
+}
+
+/// The sum of the coordinates' magnitudes (a bound on either, cheaper than the larger).
+#[inline]
+fn magnitude(p: Vec2) -> f64 {
+    p.x.abs() + p.y.abs()
+}
+
+/// A bound (m) on what one rigid motion or scaling adds to a polygon's drift: each vertex
+/// is a vector no longer than `|from| + radius` turned or scaled (its rounding ε/2 of the
+/// vector per difference, sum or product, some 3ε for a turn by a rounded sine and cosine)
+/// plus an offset, the sum no further than `|to| + radius` from the origin (rounded by ε/2
+/// of it); a scaled clearance, at most 2·radius, is rounded by ε/2 of itself. That is less
+/// than 6.4ε·(|from| + radius) + 0.7ε·(|to| + radius), which this more than covers
+/// (`radius` after the motion, a magnitude the sum of the coordinates' magnitudes).
+#[inline]
+fn motion_rounding(from: Vec2, to: Vec2, radius: f64) -> f64 {
+    8.0 * f64::EPSILON * (magnitude(from) + magnitude(to) + 2.0 * radius)
 }
 
 /// The signed area of a closed vertex ring (positive counter-clockwise), about its first
@@ -597,11 +654,16 @@ mod tests {
             .collect();
         let h = poly(&hexagon).unwrap();
         assert!((0..6).all(|i| (h.clearance(i) - 3f64.sqrt() / 2.0).abs() < 1e-15));
+        assert_eq!(r.shortest_edge(), 1.0);
+        assert!((h.shortest_edge() - 1.0).abs() < 1e-15);
         // Scaling scales it; moving keeps it.
         let half = r.scaled(0.5).unwrap();
         assert!((0..4).all(|i| half.clearance(i) == 0.5));
         let moved = r.rotated(0.3, Vec2::new(5.0, -1.0));
         assert!((0..4).all(|i| moved.clearance(i) == 1.0));
+        assert_eq!((half.shortest_edge(), moved.shortest_edge()), (0.5, 1.0));
+        // The rounding they carry grows with each motion, by ulps of the coordinates.
+        assert!(r.drift() < moved.drift() && moved.drift() < 1e-13);
     }
 
     #[test]

@@ -40,8 +40,10 @@
 //!
 //! **Cost.** With a right hint, two crossing tests (eight sides), one inside test per
 //! ring vertex (one side per edge of the other polygon, less the crossing edge's, whose
-//! side the crossing test has already passed with the same bits) and the ring's area and
-//! centroid; no clipping. Without one, the search adds about two rows of sides (one per
+//! side the crossing test has already passed with the same bits; for a vertex beside a
+//! crossing, which nearly every one is, usually one distance and at most one side, when
+//! it lies within the clearance of an end of the crossed edge: see
+//! [`Frame::inside_beside`]) and the ring's area and centroid; no clipping. Without one, the search adds about two rows of sides (one per
 //! vertex of the second polygon) in a contact, and its crossing tests reuse those sides.
 
 use crate::{
@@ -60,6 +62,10 @@ use crate::{
 /// `2.7e-15·D·(M + D)`; 1e-13 is some 40 times that and, for 1 mm grains in a strip a few
 /// cm wide, a distance of about 1e-13 m from a line, far below any mechanical overlap.
 pub const MARGIN: f64 = 1e-13;
+
+/// The rounding allowance of the clearance test in [`Frame::inside_beside`], in units of
+/// the tests' margin divided by the polygon's shortest edge (1.06 would do; see there).
+const CLEARANCE_SLACK: f64 = 4.0;
 
 /// Which edges of the two polygons the overlap's boundary crossed, from an earlier call:
 /// a hint that makes finding them cheap. Default = no hint.
@@ -343,6 +349,60 @@ impl<'a> Frame<'a> {
         })
     }
 
+    /// [`Frame::inside`] for a ring vertex `p` beside a crossing on edge `edge` of the
+    /// polygon it is tested against (the first when `second` is false), whose ends the
+    /// frame puts at `start` and `end`; `known` and `known_too` as for
+    /// [`Frame::inside`], one of them `edge`. The same answer, found cheaply when `p` is
+    /// near an end of `edge`.
+    ///
+    /// **Why only two edges need a side there.** Say `p` is within `r` of the corner `c`
+    /// (`start` or `end`), `r` its clearance `γ_c` (its distance from every edge line not
+    /// through it) less an allowance. Every side the full test computes from an edge `k`
+    /// not through `c` is then beyond `tol`, so only the two edges at `c` are tested (less
+    /// a known one): the same boolean. The allowance makes that hold in floating point.
+    /// The polygon in the frame lies within `η` of an exact similar copy whose clearances
+    /// are within `drift` of the cached ones (`η` is its drift plus the world and frame
+    /// roundings, a few `ε·(M + D)`, under 0.007·tol/D; see [`MARGIN`]). Of that copy, `p`
+    /// is more than `γ_c − drift − |p − c| − η` inside the line of edge `k`, so the exact
+    /// side of `p` from the frame's edge `k` (a cross product with the edge, no longer than
+    /// `D`, of `p` less its start, within `2D`) is beyond `e_min` times that, less `5ηD`;
+    /// the computed side differs from the exact one by less than `10ε·D²`, under
+    /// 0.011·tol. So the side passes when `|p − c| < γ_c − (1.06·tol + 7·drift·D)/e_min`,
+    /// `e_min` the shortest edge. The test asks for `|p − c|` (rounded by 3ε of itself)
+    /// below `γ_c·(1 − 1e-9) − (4·tol + 8·drift·D)/e_min`, which implies it. Otherwise the
+    /// full test runs.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn inside_beside(
+        &self,
+        second: bool,
+        p: Vec2,
+        known: usize,
+        known_too: usize,
+        edge: usize,
+        start: Vec2,
+        end: Vec2,
+    ) -> bool {
+        let (polygon, vertices, shift) = if second {
+            (self.second, self.vs, self.offset)
+        } else {
+            (self.first, self.us, -self.origin)
+        };
+        let slack = (CLEARANCE_SLACK * self.tol + 8.0 * self.reach * polygon.drift())
+            / polygon.shortest_edge();
+        let count = vertices.len();
+        let other = if known == edge { known_too } else { known };
+        if (p - start).length() < polygon.clearance(edge) * (1.0 - 1e-9) - slack {
+            let before = if edge == 0 { count - 1 } else { edge - 1 };
+            return before == other || side(vertices[before] + shift, start, p) > self.tol;
+        }
+        let after = next(edge, count);
+        if (p - end).length() < polygon.clearance(after) * (1.0 - 1e-9) - slack {
+            return after == other || side(end, vertices[next(after, count)] + shift, p) > self.tol;
+        }
+        self.inside(second, p, known, known_too)
+    }
+
     /// The overlap from the four `edges`, or why not: they are not the plain case's
     /// crossings, or they are but the overlap is not clearly the plain case (the caller
     /// then asks [`overlap_shifted`]).
@@ -366,32 +426,56 @@ impl<'a> Frame<'a> {
         // (`s0` of the exit, `r0` of the entry), with the same bits as the inside tests
         // would compute; those edges are skipped unless the vertex is not at that end.
         let mut ring = Shoelace::default();
-        let mut j = b_in;
-        while j != b_out {
-            j = next(j, m);
+        // The first vertex of each arc is taken apart from the rest: it is nearly always
+        // the only one.
+        if b_in != b_out {
+            let mut j = next(b_in, m);
             let w = self.v(j);
-            let known = if j == next(b_in, m) { a_in } else { usize::MAX };
-            let known_too = if j == b_out { a_out } else { usize::MAX };
-            if !self.inside(false, w, known, known_too) {
+            let known_too = if j == b_out { a_out } else { NONE };
+            let (start, end) = (self.u(a_in), self.u(next(a_in, n)));
+            if !self.inside_beside(false, w, a_in, known_too, a_in, start, end) {
                 return Err(Fail::Ring);
             }
             ring.add(w - entry);
+            while j != b_out {
+                j = next(j, m);
+                let w = self.v(j);
+                let inside = if j == b_out {
+                    let (start, end) = (self.u(a_out), self.u(next(a_out, n)));
+                    self.inside_beside(false, w, NONE, a_out, a_out, start, end)
+                } else {
+                    self.inside(false, w, NONE, NONE)
+                };
+                if !inside {
+                    return Err(Fail::Ring);
+                }
+                ring.add(w - entry);
+            }
         }
         ring.add(exit - entry);
-        let mut i = a_out;
-        while i != a_in {
-            i = next(i, n);
+        if a_out != a_in {
+            let mut i = next(a_out, n);
             let w = self.u(i);
-            let known = if i == next(a_out, n) {
-                b_out
-            } else {
-                usize::MAX
-            };
-            let known_too = if i == a_in { b_in } else { usize::MAX };
-            if !self.inside(true, w, known, known_too) {
+            let known_too = if i == a_in { b_in } else { NONE };
+            let (start, end) = (self.v(b_out), self.v(next(b_out, m)));
+            if !self.inside_beside(true, w, b_out, known_too, b_out, start, end) {
                 return Err(Fail::Ring);
             }
             ring.add(w - entry);
+            while i != a_in {
+                i = next(i, n);
+                let w = self.u(i);
+                let inside = if i == a_in {
+                    let (start, end) = (self.v(b_in), self.v(next(b_in, m)));
+                    self.inside_beside(true, w, NONE, b_in, b_in, start, end)
+                } else {
+                    self.inside(true, w, NONE, NONE)
+                };
+                if !inside {
+                    return Err(Fail::Ring);
+                }
+                ring.add(w - entry);
+            }
         }
         ring.add(Vec2::ZERO);
 
