@@ -1,6 +1,8 @@
 //! `ConvexPolygon`: a validated, counter-clockwise, strictly convex vertex list, with its
 //! area, centroid, polar moment, perimeter, bounding box and rigid motions.
 
+use std::sync::Arc;
+
 use crate::{PolygonError, Vec2};
 
 /// The most vertices a [`ConvexPolygon`] may have. The clipper's buffers are sized for
@@ -104,8 +106,10 @@ pub struct ConvexPolygon {
     vertices: Vec<Vec2>,
     /// For each vertex, its distance to the nearest line of an edge not incident to it:
     /// points closer than that to the vertex lie inside every such edge. The overlap
-    /// uses it to stop early; rigid motions keep it, scaling scales it.
-    clearance: Vec<f64>,
+    /// uses it to stop early; rigid motions keep it, scaling scales it. Shared: moved
+    /// copies point to the same list, so that [`ConvexPolygon::transform_into`] need not
+    /// copy it.
+    clearance: Arc<[f64]>,
     /// The area and centroid, computed once: the contact law asks for them per contact.
     area: f64,
     centroid: Vec2,
@@ -309,7 +313,7 @@ impl ConvexPolygon {
         let centroid = self.centroid + offset;
         Self {
             vertices: self.vertices.iter().map(|&v| v + offset).collect(),
-            clearance: self.clearance.clone(),
+            clearance: Arc::clone(&self.clearance),
             area: self.area,
             centroid,
             radius: self.radius,
@@ -329,7 +333,7 @@ impl ConvexPolygon {
                 .iter()
                 .map(|&v| pivot + (v - pivot).rotate(cos, sin))
                 .collect(),
-            clearance: self.clearance.clone(),
+            clearance: Arc::clone(&self.clearance),
             area: self.area,
             centroid,
             radius: self.radius,
@@ -345,8 +349,10 @@ impl ConvexPolygon {
         out.vertices.clear();
         out.vertices
             .extend(self.vertices.iter().map(|&v| offset + v.rotate(cos, sin)));
-        out.clearance.clear();
-        out.clearance.extend_from_slice(&self.clearance);
+        // Nearly always `out` is a moved copy of this polygon, sharing its clearances.
+        if !Arc::ptr_eq(&out.clearance, &self.clearance) {
+            out.clearance = Arc::clone(&self.clearance);
+        }
         out.area = self.area;
         out.centroid = offset + self.centroid.rotate(cos, sin);
         out.radius = self.radius;
