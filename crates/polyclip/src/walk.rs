@@ -147,21 +147,34 @@ pub fn overlap_hinted(
     hint: &mut CrossingHint,
 ) -> Option<Overlap> {
     let frame = Frame::new(first, second, shift);
-    let found = match hint.edges().map(|edges| frame.plain(edges)) {
-        Some(Ok(contact)) => return Some(contact),
-        // Both hinted crossings pass: they are the only ones that can (see the module's
-        // docs), so no other edges pass either and the search would find these again.
-        Some(Err(Fail::Ring)) => None,
-        None | Some(Err(Fail::Crossing)) => frame.search(),
-    };
-    if let Some(edges) = found {
+    if let Some(edges) = hint.edges() {
+        match frame.plain(edges) {
+            Ok(contact) => return Some(contact),
+            // Both hinted crossings pass: they are the only ones that can (see the module's
+            // docs), so no other edges pass either and the search would find these again.
+            Err(Fail::Ring) => {
+                *hint = CrossingHint::default();
+                return fallback(first, second, shift);
+            }
+            Err(Fail::Crossing) => {}
+        }
+    }
+    unhinted(&frame, hint)
+}
+
+/// [`overlap_hinted`] without a hint, or with one whose crossings fail: the search, then
+/// the plain case from what it found, or the fallback. Kept out of line, so that the
+/// hinted call, nearly every one, is the plain case inlined and little else.
+#[inline(never)]
+fn unhinted(frame: &Frame<'_>, hint: &mut CrossingHint) -> Option<Overlap> {
+    if let Some(edges) = frame.search() {
         if let Ok(contact) = frame.plain(edges) {
             *hint = CrossingHint::at(edges);
             return Some(contact);
         }
     }
     *hint = CrossingHint::default();
-    fallback(first, second, shift)
+    fallback(frame.first, frame.second, frame.shift)
 }
 
 /// [`overlap_shifted`], kept out of line: the rare fallback should not make every call
@@ -406,6 +419,7 @@ impl<'a> Frame<'a> {
     /// The overlap from the four `edges`, or why not: they are not the plain case's
     /// crossings, or they are but the overlap is not clearly the plain case (the caller
     /// then asks [`overlap_shifted`]).
+    #[inline(always)]
     fn plain(&self, edges: Edges) -> Result<Overlap, Fail> {
         let [a_in, b_in, a_out, b_out] = edges;
         let (n, m) = (self.n(), self.m());
