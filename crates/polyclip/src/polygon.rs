@@ -345,10 +345,19 @@ impl ConvexPolygon {
     /// Writes into `out` this polygon turned about the origin by the angle whose cosine
     /// and sine are given, then moved by `offset`: the body-to-world map of a rigid body
     /// whose body frame has its origin at the centroid. Reuses `out`'s allocation.
+    /// `(cos, sin)` is a unit pair up to rounding, as [`f64::sin_cos`] gives: the area,
+    /// radius and clearances are carried over unchanged.
     pub fn transform_into(&self, cos: f64, sin: f64, offset: Vec2, out: &mut Self) {
-        out.vertices.clear();
-        out.vertices
-            .extend(self.vertices.iter().map(|&v| offset + v.rotate(cos, sin)));
+        let turned = |&v: &Vec2| offset + v.rotate(cos, sin);
+        if out.vertices.len() == self.vertices.len() {
+            // Overwritten in place (nearly always `out` is a moved copy of this polygon).
+            for (o, v) in out.vertices.iter_mut().zip(&self.vertices) {
+                *o = turned(v);
+            }
+        } else {
+            out.vertices.clear();
+            out.vertices.extend(self.vertices.iter().map(turned));
+        }
         // Nearly always `out` is a moved copy of this polygon, sharing its clearances.
         if !Arc::ptr_eq(&out.clearance, &self.clearance) {
             out.clearance = Arc::clone(&self.clearance);
