@@ -43,7 +43,7 @@
 //! side the crossing test has already passed with the same bits; for a vertex beside a
 //! crossing, which nearly every one is, usually one distance and at most one side, when
 //! it lies within the clearance of an end of the crossed edge: see
-//! [`Frame::inside_beside`]) and the ring's area and centroid; no clipping. Without one,
+//! `Frame::inside_beside`) and the ring's area and centroid; no clipping. Without one,
 //! the search adds about two rows of sides (one per vertex of the second polygon) in a
 //! contact, and its crossing tests reuse those sides.
 
