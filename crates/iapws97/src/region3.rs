@@ -2,12 +2,26 @@
 //! given (p,T), and the saturated densities it yields above 623.15 K.
 
 use crate::coef::{R3, R3_N1};
-use crate::constants::{RHOC, TC};
+use crate::constants::{R, RHOC, TC};
 use crate::point::{Helmholtz, Point, Terms, powers};
 use crate::solve::{self, Outcome, Tolerance};
 
 /// The terms of Eq. 28 after n₁, for power tables from δ⁰ and τ⁰.
 static TERMS: Terms<39> = Terms::new(&R3, 0, 0);
+
+/// The third-δ-derivative weights of Eq. 28's terms after n₁, nᵢ·Iᵢ(Iᵢ − 1)(Iᵢ − 2), in
+/// the order of [`TERMS`].
+static CURVATURE: [f64; 39] = {
+    let mut w = [0.0; 39];
+    let mut k = 0;
+    while k < 39 {
+        let (i, _, n) = R3[k];
+        let i = i as f64;
+        w[k] = n * i * (i - 1.0) * (i - 2.0);
+        k += 1;
+    }
+    w
+};
 
 /// φ(δ, τ) = n₁ ln δ + Σ nᵢ δ^Iᵢ τ^Jᵢ and its derivatives (R7-97 Eq. 28, Table 32).
 #[inline]
@@ -31,6 +45,40 @@ pub(crate) fn point(rho: f64, t: f64) -> Point {
     let delta = rho / RHOC;
     let tau = TC / t;
     Point::from_helmholtz(rho, t, delta, tau, helmholtz(delta, tau))
+}
+
+/// Eq. 28's isotherm at one density: p (Pa), (∂p/∂ρ)_T (Pa·m³/kg) and (∂²p/∂ρ²)_T
+/// (Pa·m⁶/kg²), for a Halley step.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Isotherm {
+    pub(crate) p: f64,
+    pub(crate) slope: f64,
+    pub(crate) curvature: f64,
+}
+
+/// The [`Isotherm`] at density `rho` (kg/m³) and temperature `t` (K), from the three sums
+/// over Eq. 28's terms that it needs, where [`point`] takes six and a logarithm.
+///
+/// p = ρRT·δφ_δ and (∂p/∂ρ)_T = RT(2δφ_δ + δ²φ_δδ) (R7-97 Table 31). With
+/// A = δ²φ_δ = n₁δ + Σ nᵢIᵢ δ^(Iᵢ+1) τ^Jᵢ, p = ρc·R·T·A, so ∂²p/∂ρ² = R·T·A″/ρc with
+/// δ·A″ = Σ nᵢIᵢ²(Iᵢ + 1) δ^Iᵢ τ^Jᵢ, where I²(I + 1) is I(I − 1)(I − 2) plus 4·I(I − 1)
+/// plus 2·I.
+#[inline]
+pub(crate) fn isotherm(rho: f64, t: f64) -> Isotherm {
+    let delta = rho / RHOC;
+    let tau = TC / t;
+    let d_pow = powers::<12>(delta, 0);
+    let t_pow = powers::<27>(tau, 0);
+    let [si, sii, siii] = TERMS.density_sums(&CURVATURE, &d_pow, &t_pow);
+    let rt = R * t;
+    // δφ_δ and δ²φ_δδ.
+    let d_fd = R3_N1 + si;
+    let d2_fdd = sii - R3_N1;
+    Isotherm {
+        p: rho * rt * d_fd,
+        slope: rt * (2.0 * d_fd + d2_fdd),
+        curvature: rt * (siii + 4.0 * sii + 2.0 * si) / (RHOC * delta),
+    }
 }
 
 /// Solver settings for densities: the residual is relative to p, so 4 ulp is round-off.
@@ -199,5 +247,43 @@ pub(crate) fn saturated_densities(t: f64, p_s: f64) -> Result<(Point, Point, u32
         Ok((liquid, vapour, iterations))
     } else {
         Err(DensityError::NoRoot)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The isotherm's p and slope against [`point`]'s, and its curvature against a central
+    /// second difference of the pressure, which is off by about (h²/12)·p⁗ plus 4ε·p/h²:
+    /// with h = 1e-3·ρ both are far below 1e-5 of it.
+    #[test]
+    fn isotherm_is_points_pressure_and_its_derivatives() {
+        for (rho, t) in [
+            (491.19, 700.0),
+            (200.0, 650.0),
+            (500.0, 650.0),
+            (700.0, 630.0),
+        ] {
+            let iso = isotherm(rho, t);
+            let pt = point(rho, t);
+            assert!(
+                (iso.p - pt.p).abs() <= 1e-14 * pt.p,
+                "{rho} kg/m³, {t} K: p"
+            );
+            let slope = 1.0 / (rho * pt.kappa_t);
+            assert!(
+                (iso.slope - slope).abs() <= 1e-13 * slope,
+                "{rho} kg/m³, {t} K: slope"
+            );
+            let h = 1e-3 * rho;
+            let p = |r: f64| point(r, t).p;
+            let difference = (p(rho + h) - 2.0 * p(rho) + p(rho - h)) / (h * h);
+            assert!(
+                (iso.curvature - difference).abs() <= 1e-5 * difference.abs(),
+                "{rho} kg/m³, {t} K: {} against {difference}",
+                iso.curvature
+            );
+        }
     }
 }
