@@ -4,7 +4,7 @@
 use std::fmt;
 
 use crate::point::Point;
-use crate::saturation::{Phases, Saturation};
+use crate::saturation::{Line, Phases, Saturation};
 
 /// A region of IAPWS-IF97 (R7-97 Figure 1).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -60,8 +60,8 @@ impl fmt::Display for Region {
 /// # }
 /// ```
 //
-// `Debug` and `PartialEq` are written out below (as derived, without `phases`), and serde
-// skips `phases`: a start for a later solve, not a property, it leaves the state's
+// `Debug` and `PartialEq` are written out below (as derived, without `phases` and `line`),
+// and serde skips both: starts for a later solve, not properties, they leave the state's
 // equality, its printed form and its serialized form as they were.
 #[derive(Clone, Copy)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
@@ -86,6 +86,10 @@ pub struct State {
     /// a mixture below 623.15 K or within 1 K of T_c, and a deserialized state.
     #[cfg_attr(feature = "serde", serde(skip))]
     phases: Option<Phases>,
+    /// A mixture's saturation line about its T: the first step [`State::from_pair_warm`]'s
+    /// (h,s) solve takes from it. `None` for a single phase and a deserialized state.
+    #[cfg_attr(feature = "serde", serde(skip))]
+    line: Option<Line>,
 }
 
 impl fmt::Debug for State {
@@ -108,6 +112,7 @@ impl fmt::Debug for State {
             kappa_t,
             iterations,
             phases: _,
+            line: _,
         } = self;
         f.debug_struct("State")
             .field("region", region)
@@ -149,6 +154,7 @@ impl PartialEq for State {
             kappa_t,
             iterations,
             phases: _,
+            line: _,
         } = self;
         *region == other.region
             && *p == other.p
@@ -188,6 +194,7 @@ impl State {
             kappa_t: Some(pt.kappa_t),
             iterations,
             phases: None,
+            line: None,
         }
     }
 
@@ -212,12 +219,18 @@ impl State {
             kappa_t: None,
             iterations: iterations + sat.iterations,
             phases: sat.phases(),
+            line: Some(sat.line(x)),
         }
     }
 
     /// The saturated phases a mixture above 623.15 K keeps, if any (see `phases`).
     pub(crate) fn phases(&self) -> Option<&Phases> {
         self.phases.as_ref()
+    }
+
+    /// The saturation line a mixture keeps, if any (see `line`).
+    pub(crate) fn line(&self) -> Option<&Line> {
+        self.line.as_ref()
     }
 
     /// The IF97 region of the state.

@@ -15,7 +15,7 @@ use crate::constants::{P_MAX, P_MAX_5, P_MIN, PC, R, T_13, T_MAX, T_MIN, TC};
 use crate::error::Pair;
 use crate::flash::{clear_inside, clear_of_pressure_limits, newton1, newton2_capped};
 use crate::point::Point;
-use crate::saturation::{self, Saturation};
+use crate::saturation::{self, Line, Saturation};
 use crate::state::{Region, State};
 use crate::{Error, region1, region2, region3, region5};
 
@@ -350,18 +350,26 @@ fn quality(sat: &Saturation, prop: Prop, target: f64) -> Option<f64> {
 /// `hs_mixture`), with its derivative from the phases' slopes along the line,
 /// dy/dT = (∂y/∂T)_p + (∂y/∂p)_T·dp_s/dT.
 ///
-/// The start is a Newton step from the warm mixture: along the saturation line
-/// d(h − T·s)/dT = −s + v·dp_s/dT for any quality (Clapeyron), so the T where
-/// g(T) = h − T·s is T₀ − (h₀ − T₀s₀ − h + T₀s)/(−s₀ + v₀·dp_s/dT + s).
+/// The start is a second-order step from the warm mixture (T₀, h₀, s₀, v₀), so that a
+/// small change lands within Newton's tolerance at the first saturation evaluation. With
+/// g = h − T·s, x_h = x_s at T is F(T) = h − T·s − g′ − x_s·(g″ − g′) = 0, x_s the quality
+/// s gives, and along the line dg′/dT = −s′ + v′·dp_s/dT (Eq. 7 or 28 at p_s(T)); with the
+/// [`Line`](crate::saturation::Line) the mixture keeps (γ = (g″ − g′)/(s″ − s′),
+/// c = (v″ − v′)·p_s′/(s″ − s′), its ds/dT and dv/dT), about T₀:
+///
+/// - F(T₀) = (h − h₀) − (T₀ + γ)·(s − s₀),
+/// - −F′(T₀) = v₀·p_s′ + c·(s − s₀) − γ·ds/dT,
+/// - −F″(T₀) = dv/dT·p_s′ − ds/dT + v₀·p_s″,
+///
+/// dropping the terms of γ's own change along the line (γ is 2 mK at 373.15 K and 640 K).
+/// The step d₁ = F/(−F′) is then corrected by −½F″·d₁²/F′. One step of 10 J/kg and
+/// 0.01 J/(kg·K) from 373.15 K, x = 0.5, lands within 5e-13 K of the root, where the first
+/// order alone lands 1.2e-9 K off (γ's term alone 6e-9 K), and Newton's first evaluation
+/// is its last. A mixture without a kept line (a deserialized one) starts from its own T.
 fn hs_mixture_warm(h: f64, s: f64, warm: &State) -> Option<State> {
-    let t0 = warm.t();
-    let slope = -warm.s() + warm.v() * warm.dpdt_v() + s;
-    let step = (warm.h() - t0 * warm.s() - h + t0 * s) / slope;
-    let t0 = if step.is_finite() && step.abs() < 0.05 * t0 {
-        t0 - step
-    } else {
-        t0
-    };
+    let t0 = warm
+        .line()
+        .map_or(warm.t(), |line| hs_predict(h, s, warm, line));
     let along = |prop: Prop, pt: &Point, dpdt: f64| {
         let (dp, dt) = prop.grad_pt(pt);
         dt + dp * dpdt
@@ -385,6 +393,27 @@ fn hs_mixture_warm(h: f64, s: f64, warm: &State) -> Option<State> {
     let ok = clear_of_623(sat.t) && sat.t <= T_MIXTURE_MAX;
     let (x_h, x_s) = (quality(&sat, Prop::H, h)?, quality(&sat, Prop::S, s)?);
     (ok && (x_h - x_s).abs() <= 1e-12).then(|| State::mixture(&sat, 0.5 * (x_h + x_s), iterations))
+}
+
+/// [`hs_mixture_warm`]'s start: the second-order step from `warm` along its `line`, or
+/// `warm`'s own T where the step is not finite or not small (5 % of T, its second-order
+/// part under half its first).
+fn hs_predict(h: f64, s: f64, warm: &State, line: &Line) -> f64 {
+    let (t0, dpdt, ds) = (warm.t(), warm.dpdt_v(), s - warm.s());
+    let (d2pdt2, _) = crate::region4::p_sat_curvature(t0, dpdt);
+    let f = (h - warm.h()) - (t0 + line.gap) * ds;
+    // ds/dT along the line at the quality s gives.
+    let ds_dt = line.ds_dt + line.ds_dt_per_s * ds;
+    let slope = warm.v() * dpdt + line.clapeyron * ds - line.gap * ds_dt;
+    let curvature = line.dv_dt * dpdt - (2.0 * line.clapeyron - 1.0) * ds_dt + warm.v() * d2pdt2;
+    let first = f / slope;
+    let second = -0.5 * curvature * first * first / slope;
+    let step = first + second;
+    if step.is_finite() && step.abs() < 0.05 * t0 && second.abs() < 0.5 * first.abs() {
+        t0 + step
+    } else {
+        t0
+    }
 }
 
 /// The warm mixture for a pair that fixes p or T: the saturation line there and the
@@ -692,6 +721,32 @@ mod tests {
             );
             assert!((warm.v() / cold.v() - 1.0).abs() <= 1e-11, "{pair:?}");
             assert!((warm.h() / cold.h() - 1.0).abs() <= 1e-12, "{pair:?}");
+        }
+    }
+    /// The warm (h,s) mixture's second-order first step (`hs_predict`): one simulation step
+    /// (h + 10 J/kg, s + 0.01 J/(kg·K)) from a mixture below 623.15 K lands within Newton's
+    /// tolerance, so its first saturation evaluation is the answer (the first-order step
+    /// alone lands 1.2e-9 K off at 373.15 K and needs a second); and towards mixtures
+    /// 4-10 mK away it lands within 3e-11 K of their T (the first order: 1e-9 to 1e-6 K).
+    #[test]
+    fn the_warm_hs_mixture_takes_one_saturation_evaluation() {
+        for (t, x) in [(300.0, 0.5), (373.15, 0.5), (500.0, 0.5), (600.0, 0.99)] {
+            let wet = State::from_tx(t, x).unwrap();
+            let (h, s) = stepped(Pair::HS, &wet);
+            let warm = warm_attempt(Pair::HS, h, s, &wet).unwrap();
+            let cold = State::from_hs(h, s).unwrap();
+            assert_eq!(warm.iterations(), 1, "{t} K, x = {x}");
+            assert!((warm.t() - cold.t()).abs() <= 1e-11, "{warm:?} {cold:?}");
+            assert!((warm.x().unwrap() - cold.x().unwrap()).abs() <= 1e-11);
+            for (dt, dx) in [(4e-3, 1e-6), (-4e-3, 1e-6), (1e-2, -1e-5)] {
+                let target = State::from_tx(t + dt, x + dx).unwrap();
+                let start = hs_predict(target.h(), target.s(), &wet, wet.line().unwrap());
+                assert!(
+                    (start - target.t()).abs() <= 3e-11,
+                    "{t} K, x = {x}, towards {dt} K, {dx}: {:e} K off",
+                    start - target.t()
+                );
+            }
         }
     }
 }
