@@ -1,5 +1,5 @@
 //! Region 4, the saturation line: p_s(T) (R7-97 Eq. 30), T_s(p) (Eq. 31), dp_s/dT and
-//! the higher derivatives the warm mixtures' predictors take.
+//! d²p_s/dT².
 
 use crate::coef::R4;
 
@@ -27,24 +27,36 @@ pub(crate) fn p_sat_and_slope(t: f64) -> (f64, f64) {
     (p * 1e6, dp_dt * 1e6)
 }
 
-/// The step of [`p_sat_curvature`]'s differences, K. The central differences are off by
-/// (δ²/6)·d⁴p_s/dT⁴ for d²p_s/dT² and (δ²/12)·d⁵p_s/dT⁵ for d³p_s/dT³. Eq. 30's
-/// derivatives (to 40 digits, by mpmath) have d⁴p_s/dT⁴ = 3.3e-4·d²p_s/dT² per K² at
-/// 373.15 K and 5.8e-3 at 640 K, d⁵p_s/dT⁵ = 5e-5·d³p_s/dT³ and 0.091, so 0.01 K leaves
-/// at most 1e-7 of the one and 8e-7 of the other up to 640 K (1e-5 at 646 K); the
-/// round-off, a few ulp of dp_s/dT over δ and δ², is below 1e-8 of each.
-const CURVATURE_STEP_K: f64 = 0.01;
-
-/// (d²p_s/dT², d³p_s/dT³) at `t` (K), in Pa/K² and Pa/K³, from `dpdt` = dp_s/dT at `t`:
-/// central differences of the exact slope [`p_sat_and_slope`] over ±[`CURVATURE_STEP_K`],
-/// good to 1e-7 and 1e-6 up to 640 K (see there). Only a predictor's step is taken from them, never a result.
-pub(crate) fn p_sat_curvature(t: f64, dpdt: f64) -> (f64, f64) {
-    let d = CURVATURE_STEP_K;
-    let (above, below) = (p_sat_and_slope(t + d).1, p_sat_and_slope(t - d).1);
-    (
-        (above - below) / (2.0 * d),
-        (above - 2.0 * dpdt + below) / (d * d),
-    )
+/// d²p_s/dT² at `t` (K), in Pa/K²: Eq. 29 differentiated twice, for the warm mixtures'
+/// second-order steps. With F(β, ϑ) = Aβ² + Bβ + C = 0, β′ = −F_ϑ/F_β and
+/// β″ = −(F_ϑϑ + 2F_ϑβ·β′ + F_ββ·β′²)/F_β in ϑ; then dβ/dT = β′ϑ_T,
+/// d²β/dT² = β″ϑ_T² + β′ϑ_TT with ϑ_T = 1 − n₉/(T − n₁₀)², ϑ_TT = 2n₉/(T − n₁₀)³, and
+/// p = β⁴ gives d²p/dT² = 12β²(dβ/dT)² + 4β³·d²β/dT². It repeats
+/// [`p_sat_and_slope`]'s evaluation of Eq. 29 rather than share it, so that the slope,
+/// on the simulation's path, is computed as before.
+pub(crate) fn p_sat_curvature(t: f64) -> f64 {
+    let n = &R4;
+    let shift = t - n[9];
+    let theta = t + n[8] / shift;
+    let a = theta * theta + n[0] * theta + n[1];
+    let b = n[2] * theta * theta + n[3] * theta + n[4];
+    let c = n[5] * theta * theta + n[6] * theta + n[7];
+    let beta = 2.0 * c / (-b + (b * b - 4.0 * a * c).sqrt());
+    let (da, db, dc) = (
+        2.0 * theta + n[0],
+        2.0 * n[2] * theta + n[3],
+        2.0 * n[5] * theta + n[6],
+    );
+    let f_beta = 2.0 * a * beta + b;
+    let d1 = -(da * beta * beta + db * beta + dc) / f_beta;
+    let f_theta_theta = 2.0 * beta * beta + 2.0 * n[2] * beta + 2.0 * n[5];
+    let f_theta_beta = 2.0 * da * beta + db;
+    let d2 = -(f_theta_theta + 2.0 * f_theta_beta * d1 + 2.0 * a * d1 * d1) / f_beta;
+    let theta_t = 1.0 - n[8] / (shift * shift);
+    let theta_tt = 2.0 * n[8] / (shift * shift * shift);
+    let (beta_t, beta_tt) = (d1 * theta_t, d2 * theta_t * theta_t + d1 * theta_tt);
+    let beta2 = beta * beta;
+    (12.0 * beta2 * beta_t * beta_t + 4.0 * beta2 * beta * beta_tt) * 1e6
 }
 
 /// The saturation pressure at `t` (K), in Pa (R7-97 Eq. 30).
@@ -70,23 +82,13 @@ pub(crate) fn t_sat(p: f64) -> f64 {
 mod tests {
     use super::*;
 
-    /// [`p_sat_curvature`] against Eq. 30's derivatives to 12 digits (mpmath at 40 digits):
-    /// within the 1e-7 and 1e-6 its step leaves.
+    /// [`p_sat_curvature`] against Eq. 30's second derivative to 12 digits (mpmath at 40
+    /// digits).
     #[test]
     fn the_curvature_of_eq_30() {
-        for (t, d2, d3) in [
-            (373.15, 106.927585736, 2.42870924921),
-            (640.0, 2721.63228964, 77.5480956931),
-        ] {
-            let (got2, got3) = p_sat_curvature(t, p_sat_and_slope(t).1);
-            assert!(
-                (got2 / d2 - 1.0).abs() <= 1e-7,
-                "{t} K: {got2} against {d2}"
-            );
-            assert!(
-                (got3 / d3 - 1.0).abs() <= 1e-6,
-                "{t} K: {got3} against {d3}"
-            );
+        for (t, d2) in [(373.15, 106.927585736), (640.0, 2721.63228964)] {
+            let got = p_sat_curvature(t);
+            assert!((got / d2 - 1.0).abs() <= 1e-11, "{t} K: {got} against {d2}");
         }
     }
 }

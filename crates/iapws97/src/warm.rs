@@ -400,7 +400,7 @@ fn hs_mixture_warm(h: f64, s: f64, warm: &State) -> Option<State> {
 /// part under half its first).
 fn hs_predict(h: f64, s: f64, warm: &State, line: &Line) -> f64 {
     let (t0, dpdt, ds) = (warm.t(), warm.dpdt_v(), s - warm.s());
-    let (d2pdt2, _) = crate::region4::p_sat_curvature(t0, dpdt);
+    let d2pdt2 = crate::region4::p_sat_curvature(t0);
     let f = (h - warm.h()) - (t0 + line.gap) * ds;
     // ds/dT along the line at the quality s gives.
     let ds_dt = line.ds_dt + line.ds_dt_per_s * ds;
