@@ -102,26 +102,26 @@ fn build(t: f64, p: f64, dpdt: f64) -> Result<Saturation, Error> {
 }
 
 /// A mixture's saturation line about its T, kept in its [`State`] for the warm (h,s)
-/// solve's first step (see `hs_mixture_warm` in `warm.rs`): what a second-order step in T
-/// along the line needs beyond the mixture's own v, s and dp_s/dT. Computed from the
-/// saturated phases the mixture is built on, at no evaluation of its own.
+/// solve's first step (see `hs_predict` in `warm.rs`): what a second-order step in T
+/// along the line needs beyond the mixture's own v, s, x and dp_s/dT. Taken from the
+/// saturated phases the mixture is built on, with no evaluation and no division of its
+/// own (every mixture keeps one; the step divides).
 ///
 /// [`State`]: crate::State
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Line {
-    /// (g″ − g′)/(s″ − s′), K, with g = h − T·s: the phases' Gibbs energies are not equal
-    /// on IF97's saturation line (Eqs. 7 and 15 at Eq. 30's p_s differ by 11.4 J/kg at
-    /// 373.15 K; Eq. 28's phases by 1.8 J/kg at 640 K), so a mixture's h − T·s depends on
-    /// its quality by this much per unit of s.
-    pub(crate) gap: f64,
-    /// (v″ − v′)·(dp_s/dT)/(s″ − s′): 1 by Clapeyron's equation, which IF97's phases meet
-    /// only to its inconsistency.
-    pub(crate) clapeyron: f64,
-    /// The mixture's ds/dT along the line at its quality, the phases' c_p/T − (∂v/∂T)_p·dp_s/dT
-    /// (Maxwell's (∂s/∂p)_T = −(∂v/∂T)_p), J/(kg·K²).
-    pub(crate) ds_dt: f64,
-    /// (ds″/dT − ds′/dT)/(s″ − s′), 1/K: how the mixture's ds/dT changes with its s at T.
-    pub(crate) ds_dt_per_s: f64,
+    /// g″ − g′, J/kg, with g = h − T·s: the phases' Gibbs energies are not equal on IF97's
+    /// saturation line (Eqs. 7 and 15 at Eq. 30's p_s differ by 11.4 J/kg at 373.15 K;
+    /// Eq. 28's phases by 1.8 J/kg at 640 K), so a mixture's h − T·s depends on its
+    /// quality.
+    pub(crate) dg: f64,
+    /// s″ − s′, J/(kg·K).
+    pub(crate) ds: f64,
+    /// v″ − v′, m³/kg.
+    pub(crate) dv: f64,
+    /// T·ds/dT along the line of the liquid and the vapour, c_p − T·(∂v/∂T)_p·dp_s/dT
+    /// (Maxwell's (∂s/∂p)_T = −(∂v/∂T)_p), J/(kg·K).
+    pub(crate) t_ds_dt: [f64; 2],
     /// The mixture's dv/dT along the line at its quality, m³/(kg·K).
     pub(crate) dv_dt: f64,
 }
@@ -130,16 +130,14 @@ impl Saturation {
     /// The line at the mixture of vapour fraction `x` on `self`, to keep (see [`Line`]).
     pub(crate) fn line(&self, x: f64) -> Line {
         let (l, g, t) = (&self.liquid, &self.vapour, self.t);
-        let ds = g.s - l.s;
-        let ds_dt = |pt: &Point| pt.cp / t - pt.dv_dt() * self.dpdt;
+        let t_ds_dt = |pt: &Point| pt.cp - t * pt.dv_dt() * self.dpdt;
         let dv_dt = |pt: &Point| along_line(pt, self.dpdt).0;
-        let mix = |a: f64, b: f64| a + x * (b - a);
         Line {
-            gap: ((g.h - t * g.s) - (l.h - t * l.s)) / ds,
-            clapeyron: (g.v - l.v) * self.dpdt / ds,
-            ds_dt: mix(ds_dt(l), ds_dt(g)),
-            ds_dt_per_s: (ds_dt(g) - ds_dt(l)) / ds,
-            dv_dt: mix(dv_dt(l), dv_dt(g)),
+            dg: (g.h - t * g.s) - (l.h - t * l.s),
+            ds: g.s - l.s,
+            dv: g.v - l.v,
+            t_ds_dt: [t_ds_dt(l), t_ds_dt(g)],
+            dv_dt: dv_dt(l) + x * (dv_dt(g) - dv_dt(l)),
         }
     }
 }

@@ -355,21 +355,25 @@ fn quality(sat: &Saturation, prop: Prop, target: f64) -> Option<f64> {
 /// g = h − T·s, x_h = x_s at T is F(T) = h − T·s − g′ − x_s·(g″ − g′) = 0, x_s the quality
 /// s gives, and along the line dg′/dT = −s′ + v′·dp_s/dT (Eq. 7 or 28 at p_s(T)); with the
 /// [`Line`](crate::saturation::Line) the mixture keeps (γ = (g″ − g′)/(s″ − s′),
-/// c = (v″ − v′)·p_s′/(s″ − s′), its ds/dT and dv/dT), about T₀:
+/// c = (v″ − v′)·p_s′/(s″ − s′), the phases' ds/dT and the mixture's dv/dT), about T₀:
 ///
 /// - F(T₀) = (h − h₀) − (T₀ + γ)·(s − s₀),
 /// - −F′(T₀) = v₀·p_s′ + c·(s − s₀) − γ·ds/dT,
-/// - −F″(T₀) = dv/dT·p_s′ − ds/dT + v₀·p_s″,
+/// - −F″(T₀) = dv/dT·p_s′ − (2c − 1)·ds/dT + v₀·p_s″,
 ///
-/// dropping the terms of γ's own change along the line (γ is 2 mK at 373.15 K and 640 K).
-/// The step d₁ = F/(−F′) is then corrected by −½F″·d₁²/F′. One step of 10 J/kg and
+/// with ds/dT at the quality s gives, dv/dT at the mixture's. F″ drops γ's products with
+/// the phases' d²s/dT² and their change of ds/dT with s (γ is 1.9 mK at 373.15 K, 2.1 mK
+/// at 640 K), which would need the basic equations' third derivatives: at 640 K they are
+/// 3e-4 of F″, a few 1e-11 K of a 4 mK step. The step d₁ = F/(−F′) is then corrected by
+/// −½F″·d₁²/F′. One step of 10 J/kg and
 /// 0.01 J/(kg·K) from 373.15 K, x = 0.5, lands within 5e-13 K of the root, where the first
 /// order alone lands 1.2e-9 K off (γ's term alone 6e-9 K), and Newton's first evaluation
 /// is its last. A mixture without a kept line (a deserialized one) starts from its own T.
 fn hs_mixture_warm(h: f64, s: f64, warm: &State) -> Option<State> {
     let t0 = warm
         .line()
-        .map_or(warm.t(), |line| hs_predict(h, s, warm, line));
+        .and_then(|line| hs_predict(h, s, warm, line))
+        .unwrap_or(warm.t());
     let along = |prop: Prop, pt: &Point, dpdt: f64| {
         let (dp, dt) = prop.grad_pt(pt);
         dt + dp * dpdt
@@ -395,25 +399,25 @@ fn hs_mixture_warm(h: f64, s: f64, warm: &State) -> Option<State> {
     (ok && (x_h - x_s).abs() <= 1e-12).then(|| State::mixture(&sat, 0.5 * (x_h + x_s), iterations))
 }
 
-/// [`hs_mixture_warm`]'s start: the second-order step from `warm` along its `line`, or
-/// `warm`'s own T where the step is not finite or not small (5 % of T, its second-order
+/// [`hs_mixture_warm`]'s start: the second-order step from the mixture `warm` along its
+/// `line`; `None` where the step is not finite or not small (5 % of T, its second-order
 /// part under half its first).
-fn hs_predict(h: f64, s: f64, warm: &State, line: &Line) -> f64 {
+fn hs_predict(h: f64, s: f64, warm: &State, line: &Line) -> Option<f64> {
     let (t0, dpdt, ds) = (warm.t(), warm.dpdt_v(), s - warm.s());
     let d2pdt2 = crate::region4::p_sat_curvature(t0);
-    let f = (h - warm.h()) - (t0 + line.gap) * ds;
+    let (gap, clapeyron) = (line.dg / line.ds, line.dv * dpdt / line.ds);
+    let f = (h - warm.h()) - (t0 + gap) * ds;
     // ds/dT along the line at the quality s gives.
-    let ds_dt = line.ds_dt + line.ds_dt_per_s * ds;
-    let slope = warm.v() * dpdt + line.clapeyron * ds - line.gap * ds_dt;
-    let curvature = line.dv_dt * dpdt - (2.0 * line.clapeyron - 1.0) * ds_dt + warm.v() * d2pdt2;
+    let x_s = warm.x()? + ds / line.ds;
+    let [liquid, vapour] = line.t_ds_dt;
+    let ds_dt = (liquid + x_s * (vapour - liquid)) / t0;
+    let slope = warm.v() * dpdt + clapeyron * ds - gap * ds_dt;
+    let curvature = line.dv_dt * dpdt - (2.0 * clapeyron - 1.0) * ds_dt + warm.v() * d2pdt2;
     let first = f / slope;
     let second = -0.5 * curvature * first * first / slope;
     let step = first + second;
-    if step.is_finite() && step.abs() < 0.05 * t0 && second.abs() < 0.5 * first.abs() {
-        t0 + step
-    } else {
-        t0
-    }
+    (step.is_finite() && step.abs() < 0.05 * t0 && second.abs() < 0.5 * first.abs())
+        .then_some(t0 + step)
 }
 
 /// The warm mixture for a pair that fixes p or T: the saturation line there and the
@@ -740,7 +744,7 @@ mod tests {
             assert!((warm.x().unwrap() - cold.x().unwrap()).abs() <= 1e-11);
             for (dt, dx) in [(4e-3, 1e-6), (-4e-3, 1e-6), (1e-2, -1e-5)] {
                 let target = State::from_tx(t + dt, x + dx).unwrap();
-                let start = hs_predict(target.h(), target.s(), &wet, wet.line().unwrap());
+                let start = hs_predict(target.h(), target.s(), &wet, wet.line().unwrap()).unwrap();
                 assert!(
                     (start - target.t()).abs() <= 3e-11,
                     "{t} K, x = {x}, towards {dt} K, {dx}: {:e} K off",
