@@ -309,15 +309,16 @@ impl State {
 mod tests {
     use super::*;
 
-    /// The kept phases are no part of a state's equality or printed form: the 640 K
-    /// mixture without them equals and prints as itself, and its printed form names the
-    /// fields a derived `Debug` would, in their order.
+    /// The kept phases and line are no part of a state's equality or printed form: the
+    /// 640 K mixture without them equals and prints as itself, and its printed form names
+    /// the fields a derived `Debug` would, in their order.
     #[test]
     fn kept_phases_leave_equality_and_debug_unchanged() {
         let wet = State::from_tx(640.0, 0.5).unwrap();
-        assert!(wet.phases.is_some());
+        assert!(wet.phases.is_some() && wet.line.is_some());
         let bare = State {
             phases: None,
+            line: None,
             ..wet
         };
         assert_eq!(wet, bare);
@@ -332,7 +333,10 @@ mod tests {
             printed.ends_with(&format!("kappa_t: None, iterations: {} }}", wet.iterations)),
             "{printed}"
         );
-        assert!(!printed.contains("phases"), "{printed}");
+        assert!(
+            !printed.contains("phases") && !printed.contains("line"),
+            "{printed}"
+        );
         // And a field that differs still tells states apart.
         assert_ne!(
             wet,
