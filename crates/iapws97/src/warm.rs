@@ -365,10 +365,10 @@ fn quality(sat: &Saturation, prop: Prop, target: f64) -> Option<f64> {
 /// the phases' d²s/dT² and their change of ds/dT with s (γ is 1.9 mK at 373.15 K, 2.1 mK
 /// at 640 K), which would need the basic equations' third derivatives: at 640 K they are
 /// 3e-4 of F″, a few 1e-11 K of a 4 mK step. The step d₁ = F/(−F′) is then corrected by
-/// −½F″·d₁²/F′. One step of 10 J/kg and
-/// 0.01 J/(kg·K) from 373.15 K, x = 0.5, lands within 5e-13 K of the root, where the first
-/// order alone lands 1.2e-9 K off (γ's term alone 6e-9 K), and Newton's first evaluation
-/// is its last. A mixture without a kept line (a deserialized one) starts from its own T.
+/// −½F″·d₁²/F′. One step of 10 J/kg and 0.01 J/(kg·K) from 373.15 K, x = 0.5, lands
+/// within 5e-13 K of the root, where the first order alone lands 1.2e-9 K off (γ's term
+/// alone 6e-9 K), and Newton's first evaluation is its last. A mixture without a kept
+/// line (a deserialized one) starts from its own T.
 fn hs_mixture_warm(h: f64, s: f64, warm: &State) -> Option<State> {
     let t0 = warm
         .line()
@@ -727,6 +727,7 @@ mod tests {
             assert!((warm.h() / cold.h() - 1.0).abs() <= 1e-12, "{pair:?}");
         }
     }
+
     /// The warm (h,s) mixture's second-order first step (`hs_predict`): one simulation step
     /// (h + 10 J/kg, s + 0.01 J/(kg·K)) from a mixture below 623.15 K lands within Newton's
     /// tolerance, so its first saturation evaluation is the answer (the first-order step
