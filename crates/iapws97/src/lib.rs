@@ -192,7 +192,7 @@
 //!
 //! | pair | regions 1, 2, 5 | region 3 | two-phase (region 4) | warm start |
 //! | --- | --- | --- | --- | --- |
-//! | (p,T) [`State::from_pt`] | Eq. 7, 15 or 32 directly | SR5-05's v(p,T), then a Halley step and Newton's in ρ on Eq. 28 (at most 6 steps; one for 96 % of region 3); within 1 K and 1 MPa of C, or where Newton does not settle, a bracketed solve on the stable branch | — | — |
+//! | (p,T) [`State::from_pt`] | Eq. 7, 15 or 32 directly | SR5-05's v(p,T), then Newton in ρ on Eq. 28's isotherm as a polynomial in δ and one evaluation of Eq. 28 where that passes p within its round-off (else Newton on Eq. 28, at most 4 steps); within 1 K and 1 MPa of C, or where Newton does not settle, a bracketed solve on the stable branch | — | — |
 //! | (p,x), (T,x) [`State::from_px`], [`State::from_tx`] | — | — | T_s(p) by Eq. 31 and one Newton step on Eq. 30, or p_s(T) by Eq. 30; then the saturated phases. (p,x) reaches p_s(T_c) of Eq. 30, 0.32 mPa above p_c, so every mixture of (T,x) is found again | — |
 //! | (T,v) [`State::from_tv`] | solve in p (region 1) or ln p (2, 5) on the Gibbs equation | Eq. 28 at ρ = 1/v directly | lever rule on the saturated volumes | Newton on the warm state's equation (region 3: none needed); a mixture's lever rule at T |
 //! | (u,v) [`State::from_uv`], [`State::from_uv_warm`] | cold: Newton in (p,T) on Eq. 7 (v < 1.5 L/kg) or Eq. 15 (v > 5 L/kg) from a rough start, else solve in T over (T,v) states; warm: Newton in (p,T) on the warm state's equation, its first step from the warm state's derivatives | solve in T on Eq. 28 at ρ = 1/v | solve in T along the line at fixed v | `from_uv_warm`; the cold solve wherever the warm one leaves its region |

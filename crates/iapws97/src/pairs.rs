@@ -74,13 +74,17 @@ pub(crate) fn region3_at(p: f64, t: f64, liquid: bool) -> Result<(Point, u32), E
     region3_bracketed(p, t, liquid)
 }
 
-/// The region-3 density from SR5-05's backward v(p,T), refined on R7-97 Eq. 28 by a
-/// Halley step and then Newton's: SR5-05 is within 1e-5 of Eq. 28 outside its
-/// near-critical subregions, so one or two steps reach round-off. `None` near the critical point
-/// (where the bracketed solve decides), if an iterate leaves ±0.2 % of the start or the
-/// isotherm is not rising there, if Newton has not settled in 6 steps, or if below T_c the
-/// density lies on the other side of ρ_c than the phase the caller asks for (SR5-05 draws
-/// its own saturation line, which Eq. 30 may contradict by round-off).
+/// The region-3 density from SR5-05's backward v(p,T), refined on R7-97 Eq. 28: SR5-05 is
+/// within 1e-5 of Eq. 28 outside its near-critical subregions. Newton settles on the
+/// isotherm's polynomial in δ ([`region3::Isotherm`], a few multiplications a step), and
+/// the full equation is evaluated once there, accepted if it passes `p` within its own
+/// round-off (as the saturated densities are); where it does not, Newton goes on with the
+/// full equation. `None` near the critical point (where the bracketed solve decides), if
+/// an iterate leaves ±0.2 % of the start or the isotherm is not rising there, if Newton
+/// has not settled, or if below T_c the density lies on the other side of ρ_c than the
+/// phase the caller asks for (SR5-05 draws its own saturation line, which Eq. 30 may
+/// contradict by round-off). The iterations are the polynomial's Newton steps and the
+/// full equation's evaluations.
 fn region3_from_backward(p: f64, t: f64, liquid: bool) -> Option<(Point, u32)> {
     if (t - TC).abs() < 1.0 && (p - PC).abs() < 1e6 {
         return None;
@@ -90,37 +94,29 @@ fn region3_from_backward(p: f64, t: f64, liquid: bool) -> Option<(Point, u32)> {
         return None;
     }
     let (lo, hi) = (rho0 * (1.0 - 2e-3), rho0 * (1.0 + 2e-3));
-    let mut rho = rho0;
-    for iterations in 1..=6 {
-        // The first step is Halley's, from the isotherm alone: from SR5-05's 1e-7 to 1e-5
-        // it lands within round-off, where Newton's takes a second step (a full
-        // evaluation of Eq. 28 fewer). The steps after it are Newton's.
-        let (here, pt) = if iterations == 1 {
-            (region3::isotherm(rho, t), None)
-        } else {
-            let pt = region3::point(rho, t);
-            // (∂p/∂ρ)_T = 1/(ρ·κ_T).
-            let slope = 1.0 / (rho * pt.kappa_t);
-            let here = region3::Isotherm {
-                p: pt.p,
-                slope,
-                curvature: 0.0,
-            };
-            (here, Some(pt))
-        };
-        let slope = here.slope;
+    let isotherm = region3::Isotherm::new(t);
+    let ([delta], steps) = isotherm.newton(p, [rho0 / RHOC])?;
+    let mut rho = delta * RHOC;
+    if !(lo <= rho && rho <= hi) {
+        return None;
+    }
+    if let Some(pt) = isotherm.check(p, delta) {
+        // The state reports the pressure asked for; the equation's own p differs from it
+        // by round-off.
+        return Some((Point { p, ..pt }, steps + 1));
+    }
+    for iterations in 1..=4 {
+        let pt = region3::point(rho, t);
+        // (∂p/∂ρ)_T = 1/(ρ·κ_T).
+        let slope = 1.0 / (rho * pt.kappa_t);
         if !(slope > 0.0 && slope.is_finite()) {
             return None;
         }
-        let newton = (here.p - p) / slope;
-        let step = newton / (1.0 - 0.5 * newton * here.curvature / slope);
+        let step = (pt.p - p) / slope;
         // Eq. 28's p carries round-off of 1e-14 to 2e-13 of itself (its terms cancel):
         // a residual within that, or a step within 1e-15 of ρ, is the root to round-off.
-        if (here.p - p).abs() <= 2e-13 * p || step.abs() <= 1e-15 * rho {
-            let pt = pt.unwrap_or_else(|| region3::point(rho, t));
-            // The state reports the pressure asked for; the equation's own p differs
-            // from it by round-off.
-            return Some((Point { p, ..pt }, iterations));
+        if (pt.p - p).abs() <= 2e-13 * p || step.abs() <= 1e-15 * rho {
+            return Some((Point { p, ..pt }, steps + iterations));
         }
         rho -= step;
         if !(lo <= rho && rho <= hi) {
@@ -577,11 +573,11 @@ mod tests {
     use super::*;
 
     /// Where SR5-05's density is 1e-6 to 5e-6 off Eq. 28's (subregions 3c, 3e, 3h, 3r, 3t
-    /// and near 3a), Halley's first step lands within round-off: the second evaluation is
-    /// the answer. Newton's first step from there would land 1e-12 to 1e-10 off, and take a
-    /// third.
+    /// and near 3a), Newton on the isotherm's polynomial settles where the full equation
+    /// passes p within its round-off: the state costs that one evaluation, and the
+    /// polynomial's two or three steps.
     #[test]
-    fn halley_reaches_round_off_in_one_step() {
+    fn one_evaluation_of_eq_28_from_sr5_05() {
         for (p, t) in [
             (50e6, 700.0),
             (25.583_701_8e6, 650.0),
@@ -596,7 +592,12 @@ mod tests {
                 (start - pt.v).abs() > 1e-6 * pt.v,
                 "{p} Pa, {t} K: a start too close"
             );
-            assert_eq!(iterations, 2, "{p} Pa, {t} K");
+            let isotherm = region3::Isotherm::new(t);
+            let ([delta], steps) = isotherm.newton(p, [1.0 / start / RHOC]).unwrap();
+            assert!(steps <= 3, "{p} Pa, {t} K: {steps} steps");
+            assert!(isotherm.check(p, delta).is_some(), "{p} Pa, {t} K");
+            assert_eq!(iterations, steps + 1, "{p} Pa, {t} K");
+            assert_eq!(pt.v, 1.0 / (delta * RHOC), "{p} Pa, {t} K");
             let residual = region3::point(1.0 / pt.v, t).p - p;
             assert!(residual.abs() <= 2e-13 * p, "{p} Pa, {t} K: {residual} Pa");
         }

@@ -143,21 +143,6 @@ impl<const N: usize> Terms<N> {
             sij: acc[5],
         }
     }
-
-    /// The three sums a density solve needs, Σ nI·aᴵbᴶ, Σ nI(I−1)·aᴵbᴶ and Σ eₖ·aᴵbᴶ for
-    /// further weights `extra` in the table's order (the first two the same bits as
-    /// [`Terms::sums`]' `si` and `sii`).
-    #[inline]
-    pub(crate) fn density_sums(&self, extra: &[f64; N], a_pow: &[f64], b_pow: &[f64]) -> [f64; 3] {
-        let mut acc = [0.0; 3];
-        for ((&(i, j), w), e) in self.idx.iter().zip(&self.weights).zip(extra) {
-            let x = a_pow[i] * b_pow[j];
-            acc[0] += w[1] * x;
-            acc[1] += w[2] * x;
-            acc[2] += e * x;
-        }
-        acc
-    }
 }
 
 impl Point {

@@ -9,20 +9,6 @@ use crate::solve::{self, Outcome, Tolerance};
 /// The terms of Eq. 28 after n₁, for power tables from δ⁰ and τ⁰.
 static TERMS: Terms<39> = Terms::new(&R3, 0, 0);
 
-/// The third-δ-derivative weights of Eq. 28's terms after n₁, nᵢ·Iᵢ(Iᵢ − 1)(Iᵢ − 2), in
-/// the order of [`TERMS`].
-static CURVATURE: [f64; 39] = {
-    let mut w = [0.0; 39];
-    let mut k = 0;
-    while k < 39 {
-        let (i, _, n) = R3[k];
-        let i = i as f64;
-        w[k] = n * i * (i - 1.0) * (i - 2.0);
-        k += 1;
-    }
-    w
-};
-
 /// φ(δ, τ) = n₁ ln δ + Σ nᵢ δ^Iᵢ τ^Jᵢ and its derivatives (R7-97 Eq. 28, Table 32).
 #[inline]
 fn helmholtz(delta: f64, tau: f64) -> Helmholtz {
@@ -47,37 +33,122 @@ pub(crate) fn point(rho: f64, t: f64) -> Point {
     Point::from_helmholtz(rho, t, delta, tau, helmholtz(delta, tau))
 }
 
-/// Eq. 28's isotherm at one density: p (Pa), (∂p/∂ρ)_T (Pa·m³/kg) and (∂²p/∂ρ²)_T
-/// (Pa·m⁶/kg²), for a Halley step.
-#[derive(Debug, Clone, Copy)]
+/// Newton steps on the isotherm polynomial allowed each root before [`Isotherm::newton`]
+/// gives up.
+const MAX_STEPS: u32 = 12;
+
+/// A Newton step this small (relative to δ) ends the iteration: Newton squares the error,
+/// so the one left after it is of order 1e-16 of δ, at the round-off [`Isotherm::check`]
+/// allows.
+const SETTLED_STEP: f64 = 1e-8;
+
+/// The terms of R7-97 Table 30 that φ_δ keeps, those with Iᵢ ≥ 1 (the table lists them
+/// by Iᵢ after the seven with Iᵢ = 0), as (Iᵢ, Jᵢ, Iᵢ nᵢ, Iᵢ |nᵢ|).
+const PHI_DELTA_TERMS: [(usize, usize, f64, f64); 32] = {
+    let mut out = [(0, 0, 0.0, 0.0); 32];
+    let mut k = 0;
+    while k < 32 {
+        let (i, j, n) = R3[k + 7];
+        let weight = i as f64 * n;
+        out[k] = (i as usize, j as usize, weight, weight.abs());
+        k += 1;
+    }
+    out
+};
+
+/// R7-97 Eq. 28's pressure on the isotherm T as a polynomial in δ = ρ/ρc:
+/// δφ_δ = n₁ + Σ_{I=1}^{11} a_I δ^I with a_I = I Σ nᵢ τ^Jᵢ over the terms of Table 30 whose
+/// Iᵢ = I.
 pub(crate) struct Isotherm {
-    pub(crate) p: f64,
-    pub(crate) slope: f64,
-    pub(crate) curvature: f64,
+    t: f64,
+    /// ρc R T, Pa: p = ρc R T δ · δφ_δ.
+    scale: f64,
+    /// a_I at index I (index 0 unused).
+    a: [f64; 12],
+    /// (I + 1) a_I: d(δ · δφ_δ)/dδ = n₁ + Σ (I + 1) a_I δ^I.
+    slope: [f64; 12],
+    /// I Σ |nᵢ| τ^Jᵢ: the size of the terms the sum cancels from, for its round-off.
+    magnitude: [f64; 12],
 }
 
-/// The [`Isotherm`] at density `rho` (kg/m³) and temperature `t` (K), from the three sums
-/// over Eq. 28's terms that it needs, where [`point`] takes six and a logarithm.
-///
-/// p = ρRT·δφ_δ and (∂p/∂ρ)_T = RT(2δφ_δ + δ²φ_δδ) (R7-97 Table 31). With
-/// A = δ²φ_δ = n₁δ + Σ nᵢIᵢ δ^(Iᵢ+1) τ^Jᵢ, p = ρc·R·T·A, so ∂²p/∂ρ² = R·T·A″/ρc with
-/// δ·A″ = Σ nᵢIᵢ²(Iᵢ + 1) δ^Iᵢ τ^Jᵢ, where I²(I + 1) is I(I − 1)(I − 2) plus 4·I(I − 1)
-/// plus 2·I.
-#[inline]
-pub(crate) fn isotherm(rho: f64, t: f64) -> Isotherm {
-    let delta = rho / RHOC;
-    let tau = TC / t;
-    let d_pow = powers::<12>(delta, 0);
-    let t_pow = powers::<27>(tau, 0);
-    let [si, sii, siii] = TERMS.density_sums(&CURVATURE, &d_pow, &t_pow);
-    let rt = R * t;
-    // δφ_δ and δ²φ_δδ.
-    let d_fd = R3_N1 + si;
-    let d2_fdd = sii - R3_N1;
-    Isotherm {
-        p: rho * rt * d_fd,
-        slope: rt * (2.0 * d_fd + d2_fdd),
-        curvature: rt * (siii + 4.0 * sii + 2.0 * si) / (RHOC * delta),
+impl Isotherm {
+    pub(crate) fn new(t: f64) -> Isotherm {
+        let t_pow = powers::<27>(TC / t, 0);
+        let mut a = [0.0; 12];
+        let mut magnitude = [0.0; 12];
+        for &(i, j, weight, weight_abs) in &PHI_DELTA_TERMS {
+            a[i] += weight * t_pow[j];
+            magnitude[i] += weight_abs * t_pow[j];
+        }
+        let mut slope = [0.0; 12];
+        for (i, slope) in slope.iter_mut().enumerate() {
+            *slope = (i + 1) as f64 * a[i];
+        }
+        Isotherm {
+            t,
+            scale: RHOC * R * t,
+            a,
+            slope,
+            magnitude,
+        }
+    }
+
+    /// Σ_{I=1}^{11} c_I δ^I, from the power table δ⁰…δ¹¹, in two interleaved sums.
+    #[inline]
+    fn sum(c: &[f64; 12], d: &[f64; 12]) -> f64 {
+        let (mut odd, mut even) = (0.0, 0.0);
+        for k in (1..11).step_by(2) {
+            odd += c[k] * d[k];
+            even += c[k + 1] * d[k + 1];
+        }
+        odd + c[11] * d[11] + even
+    }
+
+    /// Newton on p(δ) = `p` from each start in `delta` (for the saturated densities, the
+    /// liquid's and the vapour's, in lockstep, so that their steps overlap in the
+    /// pipeline): the densities it settles on and the steps taken, or `None` where a step
+    /// finds the isotherm not rising or [`MAX_STEPS`] do not settle it.
+    pub(crate) fn newton<const N: usize>(
+        &self,
+        p: f64,
+        mut delta: [f64; N],
+    ) -> Option<([f64; N], u32)> {
+        let mut settled = [false; N];
+        let mut steps = 0;
+        for _ in 0..MAX_STEPS {
+            for (delta, settled) in delta.iter_mut().zip(&mut settled) {
+                if *settled {
+                    continue;
+                }
+                let d = powers::<12>(*delta, 0);
+                let dp = self.scale * (R3_N1 + Isotherm::sum(&self.slope, &d));
+                if !(dp > 0.0 && dp.is_finite()) {
+                    return None;
+                }
+                let residual = self.scale * *delta * (R3_N1 + Isotherm::sum(&self.a, &d)) - p;
+                let step = residual / dp;
+                *delta -= step;
+                *settled = step.abs() <= SETTLED_STEP * *delta;
+                steps += 1;
+            }
+            if settled == [true; N] {
+                return Some((delta, steps));
+            }
+        }
+        None
+    }
+
+    /// The round-off of Eq. 28's pressure at `delta`, Pa: one unit in the last place of
+    /// ρRT (|n₁| + Σ|nᵢ Iᵢ δ^Iᵢ τ^Jᵢ|), the size of the terms δφ_δ is summed from.
+    pub(crate) fn round_off(&self, delta: f64) -> f64 {
+        let d = powers::<12>(delta, 0);
+        f64::EPSILON * self.scale * delta * (R3_N1.abs() + Isotherm::sum(&self.magnitude, &d))
+    }
+
+    /// The full state at `delta` if it passes `p` within round-off on the stable branch.
+    pub(crate) fn check(&self, p: f64, delta: f64) -> Option<Point> {
+        let pt = point(delta * RHOC, self.t);
+        ((pt.p - p).abs() <= self.round_off(delta) && pt.kappa_t > 0.0).then_some(pt)
     }
 }
 
@@ -247,43 +318,5 @@ pub(crate) fn saturated_densities(t: f64, p_s: f64) -> Result<(Point, Point, u32
         Ok((liquid, vapour, iterations))
     } else {
         Err(DensityError::NoRoot)
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// The isotherm's p and slope against [`point`]'s, and its curvature against a central
-    /// second difference of the pressure, which is off by about (h²/12)·p⁗ plus 4ε·p/h²:
-    /// with h = 1e-3·ρ both are far below 1e-5 of it.
-    #[test]
-    fn isotherm_is_points_pressure_and_its_derivatives() {
-        for (rho, t) in [
-            (491.19, 700.0),
-            (200.0, 650.0),
-            (500.0, 650.0),
-            (700.0, 630.0),
-        ] {
-            let iso = isotherm(rho, t);
-            let pt = point(rho, t);
-            assert!(
-                (iso.p - pt.p).abs() <= 1e-14 * pt.p,
-                "{rho} kg/m³, {t} K: p"
-            );
-            let slope = 1.0 / (rho * pt.kappa_t);
-            assert!(
-                (iso.slope - slope).abs() <= 1e-13 * slope,
-                "{rho} kg/m³, {t} K: slope"
-            );
-            let h = 1e-3 * rho;
-            let p = |r: f64| point(r, t).p;
-            let difference = (p(rho + h) - 2.0 * p(rho) + p(rho - h)) / (h * h);
-            assert!(
-                (iso.curvature - difference).abs() <= 1e-5 * difference.abs(),
-                "{rho} kg/m³, {t} K: {} against {difference}",
-                iso.curvature
-            );
-        }
     }
 }

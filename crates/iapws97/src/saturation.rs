@@ -1,11 +1,10 @@
 //! Saturated liquid and vapour at a temperature, from the basic equations, and the
 //! properties of a liquid–vapour mixture built on them.
 
-use crate::coef::{R3, R3_N1};
-use crate::constants::{R, RHOC, T_13, TC};
+use crate::constants::{RHOC, T_13, TC};
 use crate::error::{Error, Pair};
-use crate::point::{Point, powers};
-use crate::region3::{self, DensityError};
+use crate::point::Point;
+use crate::region3::{self, DensityError, Isotherm};
 use crate::{region1, region2, region4};
 
 /// The two saturated phases at one temperature.
@@ -249,13 +248,6 @@ fn solved(t: f64, p: f64, dpdt: f64) -> Result<Saturation, Error> {
     }
 }
 
-/// Newton steps on the isotherm polynomial allowed each phase before [`settled`] declines.
-const MAX_STEPS: u32 = 12;
-
-/// A Newton step this small (relative to δ) ends the iteration: Newton squares the error,
-/// so the one left after it is of order 1e-16 of δ, at the round-off [`settled`] checks.
-const SETTLED_STEP: f64 = 1e-8;
-
 /// The saturated phases at `t` above 623.15 K (and below the critical bridge) by Newton on
 /// R7-97 Eq. 28 from `starts` (liquid, vapour; kg/m³), or `None` where that does not
 /// settle to round-off.
@@ -274,8 +266,8 @@ const SETTLED_STEP: f64 = 1e-8;
 /// [`region3::saturated_densities`] meet (their largest, over 20 001 temperatures from
 /// 623.15 K to the bridge, is 0.83 of it): both stop at the round-off of the same
 /// equation, so they agree within it. Where a step finds the isotherm not rising, where
-/// Newton has not settled in [`MAX_STEPS`] steps, or where the check fails, the bracketing
-/// solve decides instead.
+/// Newton has not settled in the steps [`Isotherm::newton`] allows, or where the check
+/// fails, the bracketing solve decides instead.
 fn settled(t: f64, p: f64, dpdt: f64, starts: (f64, f64)) -> Option<Saturation> {
     let isotherm = Isotherm::new(t);
     let (liquid_start, vapour_start) = starts;
@@ -291,111 +283,6 @@ fn settled(t: f64, p: f64, dpdt: f64, starts: (f64, f64)) -> Option<Saturation> 
         vapour,
         iterations,
     })
-}
-
-/// The terms of R7-97 Table 30 that φ_δ keeps, those with Iᵢ ≥ 1 (the table lists them
-/// by Iᵢ after the seven with Iᵢ = 0), as (Iᵢ, Jᵢ, Iᵢ nᵢ, Iᵢ |nᵢ|).
-const PHI_DELTA_TERMS: [(usize, usize, f64, f64); 32] = {
-    let mut out = [(0, 0, 0.0, 0.0); 32];
-    let mut k = 0;
-    while k < 32 {
-        let (i, j, n) = R3[k + 7];
-        let weight = i as f64 * n;
-        out[k] = (i as usize, j as usize, weight, weight.abs());
-        k += 1;
-    }
-    out
-};
-
-/// R7-97 Eq. 28's pressure on the isotherm T as a polynomial in δ = ρ/ρc:
-/// δφ_δ = n₁ + Σ_{I=1}^{11} a_I δ^I with a_I = I Σ nᵢ τ^Jᵢ over the terms of Table 30 whose
-/// Iᵢ = I.
-struct Isotherm {
-    t: f64,
-    /// ρc R T, Pa: p = ρc R T δ · δφ_δ.
-    scale: f64,
-    /// a_I at index I (index 0 unused).
-    a: [f64; 12],
-    /// (I + 1) a_I: d(δ · δφ_δ)/dδ = n₁ + Σ (I + 1) a_I δ^I.
-    slope: [f64; 12],
-    /// I Σ |nᵢ| τ^Jᵢ: the size of the terms the sum cancels from, for its round-off.
-    magnitude: [f64; 12],
-}
-
-impl Isotherm {
-    fn new(t: f64) -> Isotherm {
-        let t_pow = powers::<27>(TC / t, 0);
-        let mut a = [0.0; 12];
-        let mut magnitude = [0.0; 12];
-        for &(i, j, weight, weight_abs) in &PHI_DELTA_TERMS {
-            a[i] += weight * t_pow[j];
-            magnitude[i] += weight_abs * t_pow[j];
-        }
-        let mut slope = [0.0; 12];
-        for (i, slope) in slope.iter_mut().enumerate() {
-            *slope = (i + 1) as f64 * a[i];
-        }
-        Isotherm {
-            t,
-            scale: RHOC * R * t,
-            a,
-            slope,
-            magnitude,
-        }
-    }
-
-    /// Σ_{I=1}^{11} c_I δ^I, from the power table δ⁰…δ¹¹, in two interleaved sums.
-    #[inline]
-    fn sum(c: &[f64; 12], d: &[f64; 12]) -> f64 {
-        let (mut odd, mut even) = (0.0, 0.0);
-        for k in (1..11).step_by(2) {
-            odd += c[k] * d[k];
-            even += c[k + 1] * d[k + 1];
-        }
-        odd + c[11] * d[11] + even
-    }
-
-    /// Newton on p(δ) = `p` from each start in `delta` (the liquid's and the vapour's, in
-    /// lockstep, so that their steps overlap in the pipeline): the densities it settles on
-    /// and the steps taken, or `None` (see [`settled`]).
-    fn newton(&self, p: f64, mut delta: [f64; 2]) -> Option<([f64; 2], u32)> {
-        let mut settled = [false; 2];
-        let mut steps = 0;
-        for _ in 0..MAX_STEPS {
-            for (delta, settled) in delta.iter_mut().zip(&mut settled) {
-                if *settled {
-                    continue;
-                }
-                let d = powers::<12>(*delta, 0);
-                let dp = self.scale * (R3_N1 + Isotherm::sum(&self.slope, &d));
-                if !(dp > 0.0 && dp.is_finite()) {
-                    return None;
-                }
-                let residual = self.scale * *delta * (R3_N1 + Isotherm::sum(&self.a, &d)) - p;
-                let step = residual / dp;
-                *delta -= step;
-                *settled = step.abs() <= SETTLED_STEP * *delta;
-                steps += 1;
-            }
-            if settled == [true; 2] {
-                return Some((delta, steps));
-            }
-        }
-        None
-    }
-
-    /// The round-off of Eq. 28's pressure at `delta`, Pa: one unit in the last place of
-    /// ρRT (|n₁| + Σ|nᵢ Iᵢ δ^Iᵢ τ^Jᵢ|), the size of the terms δφ_δ is summed from.
-    fn round_off(&self, delta: f64) -> f64 {
-        let d = powers::<12>(delta, 0);
-        f64::EPSILON * self.scale * delta * (R3_N1.abs() + Isotherm::sum(&self.magnitude, &d))
-    }
-
-    /// The full state at `delta` if it passes `p` within round-off on the stable branch.
-    fn check(&self, p: f64, delta: f64) -> Option<Point> {
-        let pt = region3::point(delta * RHOC, self.t);
-        ((pt.p - p).abs() <= self.round_off(delta) && pt.kappa_t > 0.0).then_some(pt)
-    }
 }
 
 /// d/dT along the saturation line of a phase's (v, u): ∂/∂T + ∂/∂p · dp_s/dT.

@@ -354,7 +354,7 @@ fn quality(sat: &Saturation, prop: Prop, target: f64) -> Option<f64> {
 /// small change lands within Newton's tolerance at the first saturation evaluation. With
 /// g = h − T·s, x_h = x_s at T is F(T) = h − T·s − g′ − x_s·(g″ − g′) = 0, x_s the quality
 /// s gives, and along the line dg′/dT = −s′ + v′·dp_s/dT (Eq. 7 or 28 at p_s(T)); with the
-/// [`Line`](crate::saturation::Line) the mixture keeps (γ = (g″ − g′)/(s″ − s′),
+/// [`Line`] the mixture keeps (γ = (g″ − g′)/(s″ − s′),
 /// c = (v″ − v′)·p_s′/(s″ − s′), the phases' ds/dT and the mixture's dv/dT), about T₀:
 ///
 /// - F(T₀) = (h − h₀) − (T₀ + γ)·(s − s₀),
