@@ -18,7 +18,7 @@
 //! opens, and, to second order in a step, what the stiffness's change with the chord
 //! does.
 
-use polyclip::{ConvexPolygon, CrossingHint, Vec2, overlap_hinted};
+use polyclip::{ConvexPolygon, CrossingHint, Vec2, contact_hinted};
 use serde::{Deserialize, Serialize};
 
 use crate::state::{Body, Shape};
@@ -71,7 +71,7 @@ pub(crate) struct Pair {
     #[serde(skip)]
     pub(crate) travel_then_m: f64,
     /// The edges the overlap's boundary crossed at the last evaluation, where
-    /// [`overlap_hinted`] looks first at the next: the overlap is the same bits with any
+    /// [`contact_hinted`] looks first at the next: the overlap is the same bits with any
     /// hint, so it changes no result and is not saved.
     #[serde(skip)]
     pub(crate) crossing: CrossingHint,
@@ -306,7 +306,7 @@ pub(crate) fn evaluate(pair: &mut Pair, frame: &Frame<'_>) -> Delta {
     let contact = if separated {
         None
     } else {
-        overlap_hinted(pa, pb, offset, &mut crossing)
+        contact_hinted(pa, pb, offset, &mut crossing)
     };
     match contact {
         None => {

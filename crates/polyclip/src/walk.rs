@@ -43,8 +43,9 @@
 //! side the crossing test has already passed with the same bits; for a vertex beside a
 //! crossing, which nearly every one is, usually one distance and at most one side, when
 //! it lies within the clearance of an end of the crossed edge: see
-//! `Frame::inside_beside`) and the ring's area and centroid; no clipping. Without one,
-//! the search adds about two rows of sides (one per vertex of the second polygon) in a
+//! `Frame::inside_beside`) and the ring's area and centroid (its area alone for
+//! [`contact_hinted`], which leaves the centroid out); no clipping. Without one, the
+//! search adds about two rows of sides (one per vertex of the second polygon) in a
 //! contact, and its crossing tests reuse those sides.
 
 use crate::{
@@ -147,6 +148,80 @@ pub fn overlap_hinted(
     shift: Vec2,
     hint: &mut CrossingHint,
 ) -> Option<Overlap> {
+    hinted(first, second, shift, hint)
+}
+
+/// The part of an [`Overlap`] that a contact law needs: what [`contact_hinted`] returns.
+///
+/// Laid out in the order written (`repr(C)`), the area and the chord length apart: a
+/// caller that reads the two as one pair (dem-core's contact law multiplies both by the
+/// same factors) would otherwise read one 16-byte load from two 8-byte stores, which the
+/// processor cannot forward, and stall (dem-core's step took 10 % longer).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(C)]
+pub struct Contact {
+    /// [`Overlap::area`].
+    pub area: f64,
+    /// [`Overlap::normal`].
+    pub normal: Vec2,
+    /// [`Overlap::chord_length`].
+    pub chord_length: f64,
+    /// [`Overlap::chord_midpoint`].
+    pub chord_midpoint: Vec2,
+}
+
+impl From<Overlap> for Contact {
+    #[inline]
+    fn from(overlap: Overlap) -> Self {
+        Self {
+            area: overlap.area,
+            normal: overlap.normal,
+            chord_length: overlap.chord_length,
+            chord_midpoint: overlap.chord_midpoint,
+        }
+    }
+}
+
+/// [`overlap_hinted`]'s area, normal, chord length and midpoint, the same bits, without
+/// the centroid and the chord's ends: the plain case then adds up no first moment.
+///
+/// # Examples
+///
+/// ```
+/// # fn main() -> Result<(), polyclip::PolygonError> {
+/// use polyclip::{contact_hinted, overlap_hinted, Contact, ConvexPolygon, CrossingHint, Vec2};
+///
+/// let square = ConvexPolygon::new(vec![
+///     Vec2::new(0.0, 0.0),
+///     Vec2::new(1.0, 0.0),
+///     Vec2::new(1.0, 1.0),
+///     Vec2::new(0.0, 1.0),
+/// ])?;
+/// let shift = Vec2::new(0.75, 0.5);
+/// let contact = contact_hinted(&square, &square, shift, &mut CrossingHint::default());
+/// let overlap = overlap_hinted(&square, &square, shift, &mut CrossingHint::default());
+/// assert_eq!(contact, overlap.map(Contact::from));
+/// # Ok(())
+/// # }
+/// ```
+#[must_use]
+pub fn contact_hinted(
+    first: &ConvexPolygon,
+    second: &ConvexPolygon,
+    shift: Vec2,
+    hint: &mut CrossingHint,
+) -> Option<Contact> {
+    hinted(first, second, shift, hint)
+}
+
+/// [`overlap_hinted`], or [`contact_hinted`], as `O` says.
+#[inline(always)]
+fn hinted<O: Found>(
+    first: &ConvexPolygon,
+    second: &ConvexPolygon,
+    shift: Vec2,
+    hint: &mut CrossingHint,
+) -> Option<O> {
     let frame = Frame::new(first, second, shift);
     if let Some(edges) = hint.edges() {
         match frame.plain(edges) {
@@ -160,14 +235,102 @@ pub fn overlap_hinted(
             Err(Fail::Crossing) => {}
         }
     }
-    unhinted(&frame, hint)
+    unhinted(first, second, shift, hint)
+}
+
+/// What the hinted overlap returns, built from the plain case's ring or taken from
+/// [`overlap_shifted`]'s answer: the whole [`Overlap`], or its [`Contact`] part.
+trait Found: Sized {
+    /// What the ring adds up of its first moment: all of it, or nothing.
+    type Moment: Moment;
+
+    /// The answer from the plain case's `ring` about `entry` (relative to `origin`) to
+    /// `exit`, with its `area`, unit `normal` and chord `length`.
+    fn plain(
+        ring: &Shoelace<Self::Moment>,
+        area: f64,
+        normal: Vec2,
+        length: f64,
+        entry: Vec2,
+        exit: Vec2,
+        origin: Vec2,
+    ) -> Self;
+
+    /// The answer from [`overlap_shifted`]'s.
+    fn shifted(overlap: Overlap) -> Self;
+}
+
+impl Found for Overlap {
+    type Moment = Vec2;
+
+    #[inline(always)]
+    fn plain(
+        ring: &Shoelace<Vec2>,
+        area: f64,
+        normal: Vec2,
+        length: f64,
+        entry: Vec2,
+        exit: Vec2,
+        origin: Vec2,
+    ) -> Self {
+        Overlap {
+            area,
+            centroid: ring.moment / (3.0 * ring.twice_area) + entry + origin,
+            normal,
+            chord_length: length,
+            chord_midpoint: (entry + exit) * 0.5 + origin,
+            chord: Chord::Single {
+                ends: [entry + origin, exit + origin],
+            },
+        }
+    }
+
+    #[inline(always)]
+    fn shifted(overlap: Overlap) -> Self {
+        overlap
+    }
+}
+
+impl Found for Contact {
+    type Moment = ();
+
+    #[inline(always)]
+    fn plain(
+        _: &Shoelace<()>,
+        area: f64,
+        normal: Vec2,
+        length: f64,
+        entry: Vec2,
+        exit: Vec2,
+        origin: Vec2,
+    ) -> Self {
+        Contact {
+            area,
+            normal,
+            chord_length: length,
+            chord_midpoint: (entry + exit) * 0.5 + origin,
+        }
+    }
+
+    #[inline(always)]
+    fn shifted(overlap: Overlap) -> Self {
+        overlap.into()
+    }
 }
 
 /// [`overlap_hinted`] without a hint, or with one whose crossings fail: the search, then
 /// the plain case from what it found, or the fallback. Kept out of line, so that the
-/// hinted call, nearly every one, is the plain case inlined and little else.
+/// hinted call, nearly every one, is the plain case inlined and little else; it sets up
+/// its own frame (the same values), so that the hinted call need not keep its frame in
+/// memory to pass it here.
 #[inline(never)]
-fn unhinted(frame: &Frame<'_>, hint: &mut CrossingHint) -> Option<Overlap> {
+fn unhinted<O: Found>(
+    first: &ConvexPolygon,
+    second: &ConvexPolygon,
+    shift: Vec2,
+    hint: &mut CrossingHint,
+) -> Option<O> {
+    let frame = Frame::new(first, second, shift);
     if let Some(edges) = frame.search() {
         if let Ok(contact) = frame.plain(edges) {
             *hint = CrossingHint::at(edges);
@@ -182,8 +345,8 @@ fn unhinted(frame: &Frame<'_>, hint: &mut CrossingHint) -> Option<Overlap> {
 /// set up its stack frame.
 #[cold]
 #[inline(never)]
-fn fallback(first: &ConvexPolygon, second: &ConvexPolygon, shift: Vec2) -> Option<Overlap> {
-    overlap_shifted(first, second, shift)
+fn fallback<O: Found>(first: &ConvexPolygon, second: &ConvexPolygon, shift: Vec2) -> Option<O> {
+    overlap_shifted(first, second, shift).map(O::shifted)
 }
 
 /// Which way a crossing goes: the second polygon's boundary entering the first, or leaving.
@@ -421,7 +584,7 @@ impl<'a> Frame<'a> {
     /// crossings, or they are but the overlap is not clearly the plain case (the caller
     /// then asks [`overlap_shifted`]).
     #[inline(always)]
-    fn plain(&self, edges: Edges) -> Result<Overlap, Fail> {
+    fn plain<O: Found>(&self, edges: Edges) -> Result<O, Fail> {
         let [a_in, b_in, a_out, b_out] = edges;
         let (n, m) = (self.n(), self.m());
         if a_in >= n || a_out >= n || b_in >= m || b_out >= m {
@@ -440,7 +603,7 @@ impl<'a> Frame<'a> {
         // it (`s1` of the entry, `r1` of the exit) and of the last from the one after
         // (`s0` of the exit, `r0` of the entry), with the same bits as the inside tests
         // would compute; those edges are skipped unless the vertex is not at that end.
-        let mut ring = Shoelace::default();
+        let mut ring = Shoelace::<O::Moment>::default();
         // The first vertex of each arc is taken apart from the rest: it is nearly always
         // the only one.
         if b_in != b_out {
@@ -511,16 +674,15 @@ impl<'a> Frame<'a> {
             return Err(Fail::Ring);
         }
         let length = length_squared.sqrt();
-        Ok(Overlap {
+        Ok(O::plain(
+            &ring,
             area,
-            centroid: ring.moment / (3.0 * ring.twice_area) + entry + self.origin,
-            normal: chord.perp() / length,
-            chord_length: length,
-            chord_midpoint: (entry + exit) * 0.5 + self.origin,
-            chord: Chord::Single {
-                ends: [entry + self.origin, exit + self.origin],
-            },
-        })
+            chord.perp() / length,
+            length,
+            entry,
+            exit,
+            self.origin,
+        ))
     }
 
     /// Proposes the four edges: the first entry and the first exit found, taking the
@@ -585,23 +747,41 @@ impl<'a> Frame<'a> {
     }
 }
 
-/// Twice the area, the first moment times six and the largest squared distance from the
-/// start of a ring whose first vertex is the origin, vertex by vertex.
+/// Twice the area, the first moment times six (as `M` keeps it) and the largest squared
+/// distance from the start of a ring whose first vertex is the origin, vertex by vertex.
 #[derive(Default)]
-struct Shoelace {
+struct Shoelace<M> {
     twice_area: f64,
-    moment: Vec2,
+    moment: M,
     size_squared: f64,
     last: Vec2,
 }
 
-impl Shoelace {
+/// A ring's first moment times six, added up edge by edge: `Vec2` keeps it, `()` does not.
+trait Moment: Default {
+    /// Adds the edge from `p` to `q`, whose cross product is `cross`.
+    fn add(&mut self, p: Vec2, q: Vec2, cross: f64);
+}
+
+impl Moment for Vec2 {
+    #[inline(always)]
+    fn add(&mut self, p: Vec2, q: Vec2, cross: f64) {
+        *self += (p + q) * cross;
+    }
+}
+
+impl Moment for () {
+    #[inline(always)]
+    fn add(&mut self, _: Vec2, _: Vec2, _: f64) {}
+}
+
+impl<M: Moment> Shoelace<M> {
     #[inline]
     fn add(&mut self, q: Vec2) {
         let p = self.last;
         let cross = p.cross(q);
         self.twice_area += cross;
-        self.moment += (p + q) * cross;
+        self.moment.add(p, q, cross);
         self.size_squared = larger(self.size_squared, q.length_squared());
         self.last = q;
     }
