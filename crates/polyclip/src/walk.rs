@@ -508,22 +508,7 @@ impl<'a> Frame<'a> {
         } else {
             (self.us, -self.origin)
         };
-        let count = vertices.len();
-        let both = known < count && known_too < count && known != known_too;
-        let known = if both { known } else { known.min(known_too) };
-        // Edge `k − 1` (edge `count − 1` for `k = 0`) ends at vertex `k`.
-        let skip = if known < count {
-            next(known, count)
-        } else {
-            usize::MAX
-        };
-        let mut start = vertices[count - 1] + shift;
-        vertices.iter().enumerate().all(|(k, &end)| {
-            let end = end + shift;
-            let pass = k == skip || side(start, end, p) > self.tol;
-            start = end;
-            pass
-        })
+        inside(vertices, shift, self.tol, p, known, known_too)
     }
 
     /// [`Frame::inside`] for a ring vertex `p` beside a crossing on edge `edge` of the
@@ -745,6 +730,36 @@ impl<'a> Frame<'a> {
         }
         None
     }
+}
+
+/// [`Frame::inside`] for the polygon with `vertices`, moved by `shift`, and the margin
+/// `tol`: out of line and given its values, so that the hinted call need not keep its
+/// frame in memory for it.
+#[inline(never)]
+fn inside(
+    vertices: &[Vec2],
+    shift: Vec2,
+    tol: f64,
+    p: Vec2,
+    known: usize,
+    known_too: usize,
+) -> bool {
+    let count = vertices.len();
+    let both = known < count && known_too < count && known != known_too;
+    let known = if both { known } else { known.min(known_too) };
+    // Edge `k − 1` (edge `count − 1` for `k = 0`) ends at vertex `k`.
+    let skip = if known < count {
+        next(known, count)
+    } else {
+        usize::MAX
+    };
+    let mut start = vertices[count - 1] + shift;
+    vertices.iter().enumerate().all(|(k, &end)| {
+        let end = end + shift;
+        let pass = k == skip || side(start, end, p) > tol;
+        start = end;
+        pass
+    })
 }
 
 /// Twice the area, the first moment times six (as `M` keeps it) and the largest squared
