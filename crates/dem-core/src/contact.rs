@@ -256,8 +256,10 @@ fn relative_velocity(a: &Body, b: &Body, arm_a: Vec2, arm_b: Vec2) -> Vec2 {
 
 /// Evaluates `pair` in `frame`: charges the previous forces' work over the drift just
 /// taken, finds the overlap, sets the new forces and history, and returns the ledger
-/// terms.
-pub(crate) fn evaluate(pair: &mut Pair, frame: &Frame<'_>) -> Delta {
+/// terms; `None` for a pair that did not touch and that its cached travel bound or
+/// separating edge shows still apart: nothing is charged and nothing changes (its terms
+/// would all be zero).
+pub(crate) fn evaluate(pair: &mut Pair, frame: &Frame<'_>) -> Option<Delta> {
     let laws = &frame.laws;
     let (sa, sb) = (
         &frame.shapes[pair.a as usize],
@@ -267,15 +269,15 @@ pub(crate) fn evaluate(pair: &mut Pair, frame: &Frame<'_>) -> Delta {
         &frame.bodies[sa.body as usize],
         &frame.bodies[sb.body as usize],
     );
-    let shift = (pair.image + bb.image - ba.image) as f64 * frame.period_m;
-    let (pa, pb) = (&frame.world[pair.a as usize], &frame.world[pair.b as usize]);
-    let offset = Vec2::new(shift, 0.0);
     // Apart before by more than the bodies have moved since: still apart (the bound is
     // only kept for pairs that do not touch, and starts at zero).
     let travel = ba.travel_m + bb.travel_m;
     if travel - pair.travel_then_m < pair.clear_m {
-        return Delta::default();
+        return None;
     }
+    let shift = (pair.image + bb.image - ba.image) as f64 * frame.period_m;
+    let (pa, pb) = (&frame.world[pair.a as usize], &frame.world[pair.b as usize]);
+    let offset = Vec2::new(shift, 0.0);
     let gap = pair
         .separating
         .and_then(|axis| still_separates(axis, pa, pb, offset));
@@ -286,7 +288,7 @@ pub(crate) fn evaluate(pair: &mut Pair, frame: &Frame<'_>) -> Delta {
         // positions summed over the drifts (about 1e-18 m a drift).
         pair.clear_m = gap * (1.0 - 1e-9) - 1e-6 * (sa.bound_m + sb.bound_m);
         pair.travel_then_m = travel;
-        return Delta::default();
+        return None;
     }
     let tau = frame.tau_s;
     let p = frame.pressure_pa;
@@ -404,7 +406,7 @@ pub(crate) fn evaluate(pair: &mut Pair, frame: &Frame<'_>) -> Delta {
     d.spring_change = pair.spring_energy_j - spring_before;
     let spring_work = d.tangential_work - d.tangential_damping_work;
     d.slip_heat = -spring_work - d.spring_change;
-    d
+    Some(d)
 }
 
 impl Pair {

@@ -349,10 +349,14 @@ fn evaluate(
     let partial = map_chunks(&mut state.pairs, |_, chunk| {
         let mut sums = PairSums::default();
         for pair in chunk {
-            sums.delta += contact::evaluate(pair, &frame);
-            if pair.touching {
-                sums.touching += 1;
-                sums.overlap_m2 += pair.area_m2;
+            // A pair that stays apart adds nothing: its terms would be zeros, and adding a
+            // zero changes no sum (a sum that starts at +0 is never −0).
+            if let Some(delta) = contact::evaluate(pair, &frame) {
+                sums.delta += delta;
+                if pair.touching {
+                    sums.touching += 1;
+                    sums.overlap_m2 += pair.area_m2;
+                }
             }
         }
         sums
