@@ -184,6 +184,17 @@ pub(crate) struct BodyForces {
 }
 
 impl BodyForces {
+    /// Adds a contact's `force` and pressure pull per pascal `pull` on this body, acting at
+    /// `arm` from its reference point, and the contact's `stiffness`.
+    #[inline]
+    pub(crate) fn add_contact(&mut self, force: Vec2, pull: Vec2, arm: Vec2, stiffness: f64) {
+        self.contact += force;
+        self.contact_torque += arm.cross(force);
+        self.pressure_unit += pull;
+        self.pressure_unit_torque += arm.cross(pull);
+        self.stiffness += stiffness;
+    }
+
     /// The force and torque of the last evaluation at excess pressure `p`, with `lift`
     /// the body's lift per pascal: what a kick applies before gravity or the load.
     pub(crate) fn at_pressure(&self, p: f64, lift: Vec2) -> (Vec2, f64) {

@@ -334,9 +334,6 @@ fn evaluate(
     if rebuilt {
         broad::rebuild(state, params);
     }
-    if state.adjacency.is_empty() {
-        state.build_adjacency();
-    }
     let frame = Frame {
         world: &state.world,
         shapes: &state.shapes,
@@ -402,64 +399,34 @@ struct PairSums {
 fn gather(params: &Params, state: &mut State, input: &StepInput) {
     let c = params.global_damping_per_s;
     let upper = state.upper_index();
-    let (pairs, bodies, adjacency, offsets) = (
-        &state.pairs,
-        &state.bodies,
-        &state.adjacency,
-        &state.adjacency_offsets,
-    );
+    contact_sums(state);
+    let bodies = &state.bodies;
     let partial = map_chunks(&mut state.forces, |first, chunk| {
         let mut damping_work = 0.0;
-        for (k, f) in chunk.iter_mut().enumerate() {
-            let i = first + k;
-            let body = &bodies[i];
-            let mut sum = BodyForces::default();
-            if body.kind == BodyKind::LowerBlock {
-                // The fixed block's forces are never used.
-                *f = sum;
-                continue;
-            }
-            for &entry in &adjacency[offsets[i] as usize..offsets[i + 1] as usize] {
-                let pair = &pairs[(entry >> 1) as usize];
-                // A pair that does not touch carries zero forces and stiffness, and adding
-                // a zero changes no sum (a sum that starts at +0 is never −0), so it is
-                // skipped.
-                if !pair.touching {
-                    continue;
-                }
-                let (sign, arm) = if entry & 1 == 0 {
-                    (-1.0, pair.arm_a)
-                } else {
-                    (1.0, pair.arm_b)
-                };
-                let force = pair.contact_force() * sign;
-                let pull = pair.pull_unit() * sign;
-                sum.contact += force;
-                sum.contact_torque += arm.cross(force);
-                sum.pressure_unit += pull;
-                sum.pressure_unit_torque += arm.cross(pull);
-                sum.stiffness += pair.stiffness_n_m;
-            }
+        for (f, body) in chunk.iter_mut().zip(&bodies[first..]) {
             let (free_x, free_y) = match body.kind {
                 BodyKind::Grain => (true, true),
-                BodyKind::LowerBlock => (false, false),
+                BodyKind::LowerBlock => {
+                    // The fixed block's forces are never used.
+                    *f = BodyForces::default();
+                    continue;
+                }
                 BodyKind::UpperBlock => input.upper.freedom(),
             };
             if (free_x || free_y) && c > 0.0 {
                 let v = body.velocity;
-                sum.damping = Vec2::new(
+                f.damping = Vec2::new(
                     if free_x { -c * body.mass_kg * v.x } else { 0.0 },
                     if free_y { -c * body.mass_kg * v.y } else { 0.0 },
                 );
-                sum.damping_torque = if body.inertia_kg_m2.is_finite() {
+                f.damping_torque = if body.inertia_kg_m2.is_finite() {
                     -c * body.inertia_kg_m2 * body.angular_velocity
                 } else {
                     0.0
                 };
                 let (dx, dtheta) = body.drift;
-                damping_work += 0.5 * (sum.damping.dot(dx) + sum.damping_torque * dtheta);
+                damping_work += 0.5 * (f.damping.dot(dx) + f.damping_torque * dtheta);
             }
-            *f = sum;
         }
         damping_work
     });
@@ -467,6 +434,36 @@ fn gather(params: &Params, state: &mut State, input: &StepInput) {
     let (force, _) = kick_force(params, state, input, upper);
     let dx = state.bodies[upper].drift.0;
     state.ledger.drive_work_j -= 0.5 * constrained(force, input.upper.freedom()).dot(dx);
+}
+
+/// Each body's contact and pressure forces and stiffness summed over its pairs in pair
+/// order (from its adjacency list, in parallel), into `state.forces`, the damping left
+/// zero. A pair that does not touch carries zero forces and stiffness, and adding a zero
+/// changes no sum (a sum that starts at +0 is never −0), so it is skipped.
+fn contact_sums(state: &mut State) {
+    if state.adjacency.is_empty() {
+        state.build_adjacency();
+    }
+    let (pairs, adjacency, offsets) = (&state.pairs, &state.adjacency, &state.adjacency_offsets);
+    map_chunks(&mut state.forces, |first, chunk| {
+        for (k, f) in chunk.iter_mut().enumerate() {
+            let i = first + k;
+            let mut sum = BodyForces::default();
+            for &entry in &adjacency[offsets[i] as usize..offsets[i + 1] as usize] {
+                let pair = &pairs[(entry >> 1) as usize];
+                if !pair.touching {
+                    continue;
+                }
+                let (force, pull) = (pair.contact_force(), pair.pull_unit());
+                if entry & 1 == 0 {
+                    sum.add_contact(-force, -pull, pair.arm_a, pair.stiffness_n_m);
+                } else {
+                    sum.add_contact(force, pull, pair.arm_b, pair.stiffness_n_m);
+                }
+            }
+            *f = sum;
+        }
+    });
 }
 
 /// The first evaluation of a new state: bodies at rest, no drift, no pressure.
