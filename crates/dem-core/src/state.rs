@@ -157,7 +157,8 @@ pub struct State {
     pub(crate) overlap_m2: f64,
     /// For each body, its pairs as `pair << 1 | side` (side 1 when it is the pair's `b`),
     /// in pair order, between `adjacency_offsets[i]` and `adjacency_offsets[i + 1]`
-    /// (derived from the pairs; rebuilt with them).
+    /// (derived from the pairs; rebuilt with them, and only for packings large enough
+    /// that the contact sums run in parallel: see `step::contact_sums`).
     #[serde(skip)]
     pub(crate) adjacency: Vec<u32>,
     #[serde(skip)]

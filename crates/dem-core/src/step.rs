@@ -3,7 +3,7 @@
 
 use polyclip::Vec2;
 
-use crate::chunks::map_chunks;
+use crate::chunks::{PARALLEL_MIN, map_chunks};
 use crate::contact::{self, Frame, Laws};
 use crate::stability::{Stability, contact_stability};
 use crate::state::{BodyForces, BodyKind, State};
@@ -399,48 +399,70 @@ struct PairSums {
 fn gather(params: &Params, state: &mut State, input: &StepInput) {
     let c = params.global_damping_per_s;
     let upper = state.upper_index();
-    contact_sums(state);
+    // The damping first: it sets each body's forces whole, the contact sums zero, for
+    // `contact_sums` to add to.
     let bodies = &state.bodies;
     let partial = map_chunks(&mut state.forces, |first, chunk| {
         let mut damping_work = 0.0;
         for (f, body) in chunk.iter_mut().zip(&bodies[first..]) {
+            let mut sum = BodyForces::default();
             let (free_x, free_y) = match body.kind {
                 BodyKind::Grain => (true, true),
-                BodyKind::LowerBlock => {
-                    // The fixed block's forces are never used.
-                    *f = BodyForces::default();
-                    continue;
-                }
+                BodyKind::LowerBlock => (false, false),
                 BodyKind::UpperBlock => input.upper.freedom(),
             };
             if (free_x || free_y) && c > 0.0 {
                 let v = body.velocity;
-                f.damping = Vec2::new(
+                sum.damping = Vec2::new(
                     if free_x { -c * body.mass_kg * v.x } else { 0.0 },
                     if free_y { -c * body.mass_kg * v.y } else { 0.0 },
                 );
-                f.damping_torque = if body.inertia_kg_m2.is_finite() {
+                sum.damping_torque = if body.inertia_kg_m2.is_finite() {
                     -c * body.inertia_kg_m2 * body.angular_velocity
                 } else {
                     0.0
                 };
                 let (dx, dtheta) = body.drift;
-                damping_work += 0.5 * (f.damping.dot(dx) + f.damping_torque * dtheta);
+                damping_work += 0.5 * (sum.damping.dot(dx) + sum.damping_torque * dtheta);
             }
+            *f = sum;
         }
         damping_work
     });
     state.ledger.global_damping_work_j += partial.iter().sum::<f64>();
+    contact_sums(state);
+    // The fixed block's forces are never used: they stay zero.
+    let lower = state.grain_count();
+    state.forces[lower] = BodyForces::default();
     let (force, _) = kick_force(params, state, input, upper);
     let dx = state.bodies[upper].drift.0;
     state.ledger.drive_work_j -= 0.5 * constrained(force, input.upper.freedom()).dot(dx);
 }
 
-/// Each body's contact and pressure forces and stiffness summed over its pairs in pair
-/// order (from its adjacency list, in parallel), into `state.forces`, the damping left
-/// zero. A pair that does not touch carries zero forces and stiffness, and adding a zero
-/// changes no sum (a sum that starts at +0 is never −0), so it is skipped.
+/// Adds each body's contact and pressure forces and stiffness, summed over its pairs in
+/// pair order, to `state.forces`, whose contact sums are zero. A pair that does not touch
+/// carries zero forces and stiffness, and adding a zero changes no sum (a sum that starts
+/// at +0 is never −0), so it is skipped.
+///
+/// Below the size at which the passes split over threads, the pairs are taken once, in
+/// order, each adding to both its bodies: every body's sum gets its pairs in pair order.
+/// Above it, each body sums its own pairs from its adjacency list, in the same order, in
+/// parallel. The same expressions in the same order either way, so the same bits.
 fn contact_sums(state: &mut State) {
+    if state.forces.len() < PARALLEL_MIN {
+        let (forces, shapes) = (&mut state.forces, &state.shapes);
+        for pair in &state.pairs {
+            if !pair.touching {
+                continue;
+            }
+            let (force, pull) = (pair.contact_force(), pair.pull_unit());
+            let a = shapes[pair.a as usize].body as usize;
+            forces[a].add_contact(-force, -pull, pair.arm_a, pair.stiffness_n_m);
+            let b = shapes[pair.b as usize].body as usize;
+            forces[b].add_contact(force, pull, pair.arm_b, pair.stiffness_n_m);
+        }
+        return;
+    }
     if state.adjacency.is_empty() {
         state.build_adjacency();
     }
@@ -448,7 +470,7 @@ fn contact_sums(state: &mut State) {
     map_chunks(&mut state.forces, |first, chunk| {
         for (k, f) in chunk.iter_mut().enumerate() {
             let i = first + k;
-            let mut sum = BodyForces::default();
+            let mut sum = *f;
             for &entry in &adjacency[offsets[i] as usize..offsets[i + 1] as usize] {
                 let pair = &pairs[(entry >> 1) as usize];
                 if !pair.touching {
