@@ -679,8 +679,16 @@ fn check_width(
     Ok(())
 }
 
-/// `x` wrapped into `[0, period)`, with the number of periods taken off.
+/// `x` wrapped into `[0, period)`, with the number of periods taken off (`period` finite
+/// and positive).
 pub(crate) fn wrap(x: f64, period: f64) -> (f64, i64) {
+    // Nearly always `x` is inside already. Then `x / period` rounds below 1: it is at most
+    // the double before `period` over `period`, at most 1 − 2⁻⁵³, a double, and rounding
+    // is monotone. So the floor is +0 and the rest gives `(x, 0)` bit for bit; the test
+    // spares the division and the call to `floor`.
+    if 0.0 < x && x < period {
+        return (x, 0);
+    }
     let image = (x / period).floor();
     let mut wrapped = x - image * period;
     let mut image = image as i64;
@@ -731,5 +739,49 @@ impl State {
             return bad("period");
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::wrap;
+
+    /// [`wrap`] by the division and the floor alone, without its shortcut.
+    fn wrap_by_floor(x: f64, period: f64) -> (f64, i64) {
+        let image = (x / period).floor();
+        let mut wrapped = x - image * period;
+        let mut image = image as i64;
+        if wrapped >= period {
+            wrapped -= period;
+            image += 1;
+        }
+        (wrapped.max(0.0), image)
+    }
+
+    #[test]
+    fn wrap_is_the_floor_bit_for_bit() {
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut uniform = || {
+            state = state
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1);
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for period in [0.0123, 0.03, 0.1, 1.0, 7.0 / 3.0] {
+            let mut xs = vec![0.0, -0.0, 5e-324, f64::MIN_POSITIVE, -1e-300, period];
+            // The last 200 values below the period, and the first above it.
+            let mut x = period;
+            for _ in 0..200 {
+                x = f64::from_bits(x.to_bits() - 1);
+                xs.push(x);
+            }
+            xs.push(f64::from_bits(period.to_bits() + 1));
+            xs.extend((0..100_000).map(|_| period * (5.0 * uniform() - 2.0)));
+            for x in xs {
+                let (a, i) = wrap(x, period);
+                let (b, j) = wrap_by_floor(x, period);
+                assert_eq!((a.to_bits(), i), (b.to_bits(), j), "{x:e} in {period}");
+            }
+        }
     }
 }
