@@ -74,29 +74,48 @@ const CLEARANCE_SLACK: f64 = 4.0;
 ///
 /// It only says where to look first: [`overlap_hinted`] returns the same bits with any
 /// hint, right, wrong or none, so a hint need not be saved with a checkpoint.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[derive(Clone, Copy, PartialEq, Eq)]
 pub struct CrossingHint {
     /// The first's entry edge, the second's entry edge, the first's exit edge, the
-    /// second's exit edge (edge `k` runs from vertex `k` to vertex `k + 1`).
-    edges: [u8; 4],
-    /// Whether `edges` holds anything.
-    known: bool,
+    /// second's exit edge, a byte each from the lowest (edge `k` runs from vertex `k` to
+    /// vertex `k + 1`); all ones, no edge, for no hint. One word, so that copying a hint
+    /// is one store and reading it one load: a load that spans two stores cannot be
+    /// forwarded from them, and stalls.
+    edges: u32,
+}
+
+/// No hint: no edge is 255 (see [`MAX_VERTICES`](crate::MAX_VERTICES)).
+const NO_HINT: u32 = u32::MAX;
+
+impl Default for CrossingHint {
+    #[inline]
+    fn default() -> Self {
+        Self { edges: NO_HINT }
+    }
+}
+
+impl std::fmt::Debug for CrossingHint {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("CrossingHint")
+            .field("edges", &self.edges().unwrap_or_default())
+            .field("known", &self.edges().is_some())
+            .finish()
+    }
 }
 
 impl CrossingHint {
     /// The four edges, if the hint holds any.
     #[inline]
     fn edges(self) -> Option<Edges> {
-        self.known.then(|| self.edges.map(usize::from))
+        (self.edges != NO_HINT).then(|| self.edges.to_le_bytes().map(usize::from))
     }
 
     /// The hint for `edges` (indices below [`MAX_VERTICES`](crate::MAX_VERTICES), so they
-    /// fit a byte).
+    /// fit a byte and none is 255).
     #[inline]
     fn at(edges: Edges) -> Self {
         Self {
-            edges: edges.map(|e| e as u8),
-            known: true,
+            edges: u32::from_le_bytes(edges.map(|e| e as u8)),
         }
     }
 }
