@@ -672,7 +672,7 @@ impl<'a> Frame<'a> {
         }
         let chord = exit - entry;
         let length_squared = chord.length_squared();
-        if length_squared <= 1e-20 * self.first.area().min(self.second.area())
+        if length_squared <= 1e-20 * smaller(self.first.area(), self.second.area())
             || length_squared <= 1e-24 * ring.size_squared
         {
             return Err(Fail::Ring);
@@ -832,4 +832,10 @@ fn next(k: usize, n: usize) -> usize {
 #[inline]
 fn larger(a: f64, b: f64) -> f64 {
     if a > b { a } else { b }
+}
+
+/// The smaller of `a` and `b`, as [`larger`] the larger.
+#[inline]
+fn smaller(a: f64, b: f64) -> f64 {
+    if a < b { a } else { b }
 }
