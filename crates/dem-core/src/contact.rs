@@ -292,9 +292,18 @@ pub(crate) fn evaluate(pair: &mut Pair, frame: &Frame<'_>) -> Option<Delta> {
     }
     let tau = frame.tau_s;
     let p = frame.pressure_pa;
-    let mut d = Delta::default();
+    let spring_before = pair.spring_energy_j;
+    let mut crossing = pair.crossing;
+    let contact = if separated {
+        None
+    } else {
+        contact_hinted(pa, pb, offset, &mut crossing)
+    };
 
-    // The previous evaluation's forces over the drift just taken, at its arms.
+    // The previous evaluation's forces over the drift just taken, at its arms: charged
+    // after the overlap (which does not need them) and before the pair is overwritten,
+    // so that no partial sum is kept across the call.
+    let mut d = Delta::default();
     if pair.touching {
         pair.charge(
             relative_velocity(ba, bb, pair.arm_a, pair.arm_b) * (0.5 * tau),
@@ -302,14 +311,6 @@ pub(crate) fn evaluate(pair: &mut Pair, frame: &Frame<'_>) -> Option<Delta> {
             &mut d,
         );
     }
-    let spring_before = pair.spring_energy_j;
-
-    let mut crossing = pair.crossing;
-    let contact = if separated {
-        None
-    } else {
-        contact_hinted(pa, pb, offset, &mut crossing)
-    };
     match contact {
         None => {
             let (a, b, image) = pair.key();
