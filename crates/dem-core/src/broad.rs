@@ -159,6 +159,7 @@ pub(crate) fn rebuild(state: &mut State, params: &Params) {
     }
     state.pairs = pairs;
     state.adjacency.clear();
+    state.pair_bodies.clear();
     state.rebuilt_at = state
         .bodies
         .iter()

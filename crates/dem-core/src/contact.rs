@@ -258,16 +258,12 @@ fn relative_velocity(a: &Body, b: &Body, arm_a: Vec2, arm_b: Vec2) -> Vec2 {
 /// taken, finds the overlap, sets the new forces and history, and returns the ledger
 /// terms; `None` for a pair that did not touch and that its cached travel bound or
 /// separating edge shows still apart: nothing is charged and nothing changes (its terms
-/// would all be zero).
-pub(crate) fn evaluate(pair: &mut Pair, frame: &Frame<'_>) -> Option<Delta> {
+/// would all be zero). `bodies` are the bodies of the pair's shapes.
+pub(crate) fn evaluate(pair: &mut Pair, bodies: [u32; 2], frame: &Frame<'_>) -> Option<Delta> {
     let laws = &frame.laws;
-    let (sa, sb) = (
-        &frame.shapes[pair.a as usize],
-        &frame.shapes[pair.b as usize],
-    );
     let (ba, bb) = (
-        &frame.bodies[sa.body as usize],
-        &frame.bodies[sb.body as usize],
+        &frame.bodies[bodies[0] as usize],
+        &frame.bodies[bodies[1] as usize],
     );
     // Apart before by more than the bodies have moved since: still apart (the bound is
     // only kept for pairs that do not touch, and starts at zero).
@@ -275,6 +271,10 @@ pub(crate) fn evaluate(pair: &mut Pair, frame: &Frame<'_>) -> Option<Delta> {
     if travel - pair.travel_then_m < pair.clear_m {
         return None;
     }
+    let (sa, sb) = (
+        &frame.shapes[pair.a as usize],
+        &frame.shapes[pair.b as usize],
+    );
     let shift = (pair.image + bb.image - ba.image) as f64 * frame.period_m;
     let (pa, pb) = (&frame.world[pair.a as usize], &frame.world[pair.b as usize]);
     let offset = Vec2::new(shift, 0.0);

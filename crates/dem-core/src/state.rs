@@ -163,6 +163,11 @@ pub struct State {
     pub(crate) adjacency: Vec<u32>,
     #[serde(skip)]
     pub(crate) adjacency_offsets: Vec<u32>,
+    /// For each pair, the bodies of its `a` and `b` (derived from the pairs and shapes;
+    /// rebuilt with the pairs): a pair that stays apart is told so from its bodies'
+    /// travel without looking its shapes up.
+    #[serde(skip)]
+    pub(crate) pair_bodies: Vec<[u32; 2]>,
     /// The length of the last drift (s; scratch, valid within a step).
     #[serde(skip)]
     pub(crate) time_drift_s: f64,
@@ -342,6 +347,7 @@ impl State {
             overlap_m2: 0.0,
             adjacency: Vec::new(),
             adjacency_offsets: Vec::new(),
+            pair_bodies: Vec::new(),
         };
         crate::broad::check_period(&state, params)?;
         let report = crate::stability::a_priori_stability(params, &state);
@@ -396,6 +402,12 @@ impl State {
                 }
             }
         });
+    }
+
+    /// Each pair's bodies (see `pair_bodies`).
+    pub(crate) fn build_pair_bodies(&mut self) {
+        let body = |shape: u32| self.shapes[shape as usize].body;
+        self.pair_bodies = self.pairs.iter().map(|p| [body(p.a), body(p.b)]).collect();
     }
 
     /// Lists each body's pairs in pair order (see `adjacency`).

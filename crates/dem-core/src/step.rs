@@ -334,6 +334,9 @@ fn evaluate(
     if rebuilt {
         broad::rebuild(state, params);
     }
+    if state.pair_bodies.len() != state.pairs.len() {
+        state.build_pair_bodies();
+    }
     let frame = Frame {
         world: &state.world,
         shapes: &state.shapes,
@@ -343,12 +346,13 @@ fn evaluate(
         tau_s: state.time_drift_s,
         pressure_pa: input.excess_pressure_pa,
     };
-    let partial = map_chunks(&mut state.pairs, |_, chunk| {
+    let pair_bodies = &state.pair_bodies;
+    let partial = map_chunks(&mut state.pairs, |first, chunk| {
         let mut sums = PairSums::default();
-        for pair in chunk {
+        for (pair, &bodies) in chunk.iter_mut().zip(&pair_bodies[first..]) {
             // A pair that stays apart adds nothing: its terms would be zeros, and adding a
             // zero changes no sum (a sum that starts at +0 is never −0).
-            if let Some(delta) = contact::evaluate(pair, &frame) {
+            if let Some(delta) = contact::evaluate(pair, bodies, &frame) {
                 sums.delta += delta;
                 if pair.touching {
                     sums.touching += 1;
@@ -450,16 +454,14 @@ fn gather(params: &Params, state: &mut State, input: &StepInput) {
 /// parallel. The same expressions in the same order either way, so the same bits.
 fn contact_sums(state: &mut State) {
     if state.forces.len() < PARALLEL_MIN {
-        let (forces, shapes) = (&mut state.forces, &state.shapes);
-        for pair in &state.pairs {
+        let forces = &mut state.forces;
+        for (pair, &[a, b]) in state.pairs.iter().zip(&state.pair_bodies) {
             if !pair.touching {
                 continue;
             }
             let (force, pull) = (pair.contact_force(), pair.pull_unit());
-            let a = shapes[pair.a as usize].body as usize;
-            forces[a].add_contact(-force, -pull, pair.arm_a, pair.stiffness_n_m);
-            let b = shapes[pair.b as usize].body as usize;
-            forces[b].add_contact(force, pull, pair.arm_b, pair.stiffness_n_m);
+            forces[a as usize].add_contact(-force, -pull, pair.arm_a, pair.stiffness_n_m);
+            forces[b as usize].add_contact(force, pull, pair.arm_b, pair.stiffness_n_m);
         }
         return;
     }
