@@ -3,26 +3,57 @@
 
 use crate::coef::R4;
 
-/// The saturation pressure at `t` (K), in Pa, with its slope dp_s/dT in Pa/K
-/// (R7-97 Eqs. 29a and 30; the slope from the implicit Eq. 29 differentiated).
-#[inline]
-pub(crate) fn p_sat_and_slope(t: f64) -> (f64, f64) {
+/// R7-97 Eq. 29 at `t`: A β² + B β + C = 0 with A, B, C quadratic in ϑ = T + n₉/(T − n₁₀)
+/// (Eq. 29b), solved for β = p_s^(1/4) (Eq. 30), with what its derivatives in T take.
+struct Eq29 {
+    /// T − n₁₀.
+    shift: f64,
+    a: f64,
+    b: f64,
+    beta: f64,
+    /// dA/dϑ, dB/dϑ, dC/dϑ.
+    da: f64,
+    db: f64,
+    dc: f64,
+}
+
+#[inline(always)]
+fn eq29(t: f64) -> Eq29 {
     let n = &R4;
     let shift = t - n[9];
     let theta = t + n[8] / shift;
     let a = theta * theta + n[0] * theta + n[1];
     let b = n[2] * theta * theta + n[3] * theta + n[4];
     let c = n[5] * theta * theta + n[6] * theta + n[7];
-    let beta = 2.0 * c / (-b + (b * b - 4.0 * a * c).sqrt());
+    Eq29 {
+        shift,
+        a,
+        b,
+        beta: 2.0 * c / (-b + (b * b - 4.0 * a * c).sqrt()),
+        da: 2.0 * theta + n[0],
+        db: 2.0 * n[2] * theta + n[3],
+        dc: 2.0 * n[5] * theta + n[6],
+    }
+}
+
+/// The saturation pressure at `t` (K), in Pa, with its slope dp_s/dT in Pa/K
+/// (R7-97 Eqs. 29a and 30; the slope from the implicit Eq. 29 differentiated).
+#[inline]
+pub(crate) fn p_sat_and_slope(t: f64) -> (f64, f64) {
+    let Eq29 {
+        shift,
+        a,
+        b,
+        beta,
+        da,
+        db,
+        dc,
+    } = eq29(t);
     let beta2 = beta * beta;
     let p = beta2 * beta2;
-    // Eq. 29 reads A β² + B β + C = 0 with A, B, C quadratic in ϑ; its implicit derivative
-    // gives dβ/dϑ, and dϑ/dT = 1 − n₉/(T − n₁₀)².
-    let da = 2.0 * theta + n[0];
-    let db = 2.0 * n[2] * theta + n[3];
-    let dc = 2.0 * n[5] * theta + n[6];
+    // The implicit derivative of Eq. 29 gives dβ/dϑ, and dϑ/dT = 1 − n₉/(T − n₁₀)².
     let dbeta_dtheta = -(da * beta2 + db * beta + dc) / (2.0 * a * beta + b);
-    let dtheta_dt = 1.0 - n[8] / (shift * shift);
+    let dtheta_dt = 1.0 - R4[8] / (shift * shift);
     let dp_dt = 4.0 * beta2 * beta * dbeta_dtheta * dtheta_dt;
     (p * 1e6, dp_dt * 1e6)
 }
@@ -31,31 +62,27 @@ pub(crate) fn p_sat_and_slope(t: f64) -> (f64, f64) {
 /// second-order steps. With F(β, ϑ) = Aβ² + Bβ + C = 0, β′ = −F_ϑ/F_β and
 /// β″ = −(F_ϑϑ + 2F_ϑβ·β′ + F_ββ·β′²)/F_β in ϑ; then dβ/dT = β′ϑ_T,
 /// d²β/dT² = β″ϑ_T² + β′ϑ_TT with ϑ_T = 1 − n₉/(T − n₁₀)², ϑ_TT = 2n₉/(T − n₁₀)³, and
-/// p = β⁴ gives d²p/dT² = 12β²(dβ/dT)² + 4β³·d²β/dT². It repeats
-/// [`p_sat_and_slope`]'s evaluation of Eq. 29 rather than share it, so that the slope,
-/// on the simulation's path, is computed as before.
+/// p = β⁴ gives d²p/dT² = 12β²(dβ/dT)² + 4β³·d²β/dT².
 pub(crate) fn p_sat_curvature(t: f64) -> f64 {
     let n = &R4;
-    let shift = t - n[9];
-    let theta = t + n[8] / shift;
-    let a = theta * theta + n[0] * theta + n[1];
-    let b = n[2] * theta * theta + n[3] * theta + n[4];
-    let c = n[5] * theta * theta + n[6] * theta + n[7];
-    let beta = 2.0 * c / (-b + (b * b - 4.0 * a * c).sqrt());
-    let (da, db, dc) = (
-        2.0 * theta + n[0],
-        2.0 * n[2] * theta + n[3],
-        2.0 * n[5] * theta + n[6],
-    );
+    let Eq29 {
+        shift,
+        a,
+        b,
+        beta,
+        da,
+        db,
+        dc,
+    } = eq29(t);
+    let beta2 = beta * beta;
     let f_beta = 2.0 * a * beta + b;
-    let d1 = -(da * beta * beta + db * beta + dc) / f_beta;
-    let f_theta_theta = 2.0 * beta * beta + 2.0 * n[2] * beta + 2.0 * n[5];
+    let d1 = -(da * beta2 + db * beta + dc) / f_beta;
+    let f_theta_theta = 2.0 * beta2 + 2.0 * n[2] * beta + 2.0 * n[5];
     let f_theta_beta = 2.0 * da * beta + db;
     let d2 = -(f_theta_theta + 2.0 * f_theta_beta * d1 + 2.0 * a * d1 * d1) / f_beta;
     let theta_t = 1.0 - n[8] / (shift * shift);
     let theta_tt = 2.0 * n[8] / (shift * shift * shift);
     let (beta_t, beta_tt) = (d1 * theta_t, d2 * theta_t * theta_t + d1 * theta_tt);
-    let beta2 = beta * beta;
     (12.0 * beta2 * beta_t * beta_t + 4.0 * beta2 * beta * beta_tt) * 1e6
 }
 
