@@ -77,9 +77,9 @@ pub(crate) fn region3_at(p: f64, t: f64, liquid: bool) -> Result<(Point, u32), E
 /// The region-3 density from SR5-05's backward v(p,T), refined on R7-97 Eq. 28: SR5-05 is
 /// within 1e-5 of Eq. 28 outside its near-critical subregions. Newton settles on the
 /// isotherm's polynomial in δ ([`region3::Isotherm`], a few multiplications a step), and
-/// the full equation is evaluated once there, accepted if it passes `p` within its own
-/// round-off (as the saturated densities are); where it does not, Newton goes on with the
-/// full equation. `None` near the critical point (where the bracketed solve decides), if
+/// the full equation is evaluated there, accepted if it passes `p` within 2e-13 of it;
+/// where it does not (the polynomial and the full sum round differently, most near
+/// 623.15 K, where the terms cancel most), Newton goes on with the full equation. `None` near the critical point (where the bracketed solve decides), if
 /// an iterate leaves ±0.2 % of the start or the isotherm is not rising there, if Newton
 /// has not settled, or if below T_c the density lies on the other side of ρ_c than the
 /// phase the caller asks for (SR5-05 draws its own saturation line, which Eq. 30 may
@@ -94,16 +94,10 @@ fn region3_from_backward(p: f64, t: f64, liquid: bool) -> Option<(Point, u32)> {
         return None;
     }
     let (lo, hi) = (rho0 * (1.0 - 2e-3), rho0 * (1.0 + 2e-3));
-    let isotherm = region3::Isotherm::new(t);
-    let ([delta], steps) = isotherm.newton(p, [rho0 / RHOC])?;
+    let ([delta], steps) = region3::Isotherm::new(t).newton(p, [rho0 / RHOC])?;
     let mut rho = delta * RHOC;
     if !(lo <= rho && rho <= hi) {
         return None;
-    }
-    if let Some(pt) = isotherm.check(p, delta) {
-        // The state reports the pressure asked for; the equation's own p differs from it
-        // by round-off.
-        return Some((Point { p, ..pt }, steps + 1));
     }
     for iterations in 1..=4 {
         let pt = region3::point(rho, t);
@@ -116,6 +110,8 @@ fn region3_from_backward(p: f64, t: f64, liquid: bool) -> Option<(Point, u32)> {
         // Eq. 28's p carries round-off of 1e-14 to 2e-13 of itself (its terms cancel):
         // a residual within that, or a step within 1e-15 of ρ, is the root to round-off.
         if (pt.p - p).abs() <= 2e-13 * p || step.abs() <= 1e-15 * rho {
+            // The state reports the pressure asked for; the equation's own p differs
+            // from it by round-off.
             return Some((Point { p, ..pt }, steps + iterations));
         }
         rho -= step;
@@ -574,7 +570,7 @@ mod tests {
 
     /// Where SR5-05's density is 1e-6 to 5e-6 off Eq. 28's (subregions 3c, 3e, 3h, 3r, 3t
     /// and near 3a), Newton on the isotherm's polynomial settles where the full equation
-    /// passes p within its round-off: the state costs that one evaluation, and the
+    /// passes p within 2e-13 of it: the state costs that one evaluation, and the
     /// polynomial's two or three steps.
     #[test]
     fn one_evaluation_of_eq_28_from_sr5_05() {
@@ -595,7 +591,6 @@ mod tests {
             let isotherm = region3::Isotherm::new(t);
             let ([delta], steps) = isotherm.newton(p, [1.0 / start / RHOC]).unwrap();
             assert!(steps <= 3, "{p} Pa, {t} K: {steps} steps");
-            assert!(isotherm.check(p, delta).is_some(), "{p} Pa, {t} K");
             assert_eq!(iterations, steps + 1, "{p} Pa, {t} K");
             assert_eq!(pt.v, 1.0 / (delta * RHOC), "{p} Pa, {t} K");
             let residual = region3::point(1.0 / pt.v, t).p - p;
