@@ -701,6 +701,12 @@ pub(crate) fn wrap(x: f64, period: f64) -> (f64, i64) {
     if 0.0 < x && x < period {
         return (x, 0);
     }
+    wrap_by_floor(x, period)
+}
+
+/// [`wrap`] by the division and the floor alone, without its shortcut.
+#[inline]
+fn wrap_by_floor(x: f64, period: f64) -> (f64, i64) {
     let image = (x / period).floor();
     let mut wrapped = x - image * period;
     let mut image = image as i64;
@@ -756,19 +762,7 @@ impl State {
 
 #[cfg(test)]
 mod tests {
-    use super::wrap;
-
-    /// [`wrap`] by the division and the floor alone, without its shortcut.
-    fn wrap_by_floor(x: f64, period: f64) -> (f64, i64) {
-        let image = (x / period).floor();
-        let mut wrapped = x - image * period;
-        let mut image = image as i64;
-        if wrapped >= period {
-            wrapped -= period;
-            image += 1;
-        }
-        (wrapped.max(0.0), image)
-    }
+    use super::{wrap, wrap_by_floor};
 
     #[test]
     fn wrap_is_the_floor_bit_for_bit() {
