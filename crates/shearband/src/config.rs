@@ -1048,6 +1048,29 @@ impl Config {
         self.loading.tilt_rate_deg_s.to_radians()
     }
 
+    /// The configuration as far as a run reads it before its tilt starts: `self` with
+    /// the fields first read from the tilt on set to their defaults. Those are
+    /// `water.heating` (the heat goes to a closed water only), `water.close` (the water
+    /// closes at the tilt's start or later), `[blocks]` (read when the water closes),
+    /// the slope and the tilt rate, `time.t_max_s` and `time.runaway_speed_m_s` (the
+    /// end of the tilt or shearing) and `output.checkpoint_every_deg` (checkpoints by
+    /// slope, while tilting). Runs whose configurations agree here are the same, bit for
+    /// bit, until their tilts start, so one can be carried on from the other's state
+    /// there ([`crate::run::Run::follow`]).
+    #[must_use]
+    pub fn until_tilt(&self) -> Self {
+        let (defaults, mut config) = (Self::default(), self.clone());
+        config.water.heating = defaults.water.heating;
+        config.water.close = defaults.water.close;
+        config.blocks = defaults.blocks;
+        config.loading.slope_deg = defaults.loading.slope_deg;
+        config.loading.tilt_rate_deg_s = defaults.loading.tilt_rate_deg_s;
+        config.time.t_max_s = defaults.time.t_max_s;
+        config.time.runaway_speed_m_s = defaults.time.runaway_speed_m_s;
+        config.output.checkpoint_every_deg = defaults.output.checkpoint_every_deg;
+        config
+    }
+
     /// The config as a table of sections.
     fn to_table(&self) -> Result<toml::Table, ConfigError> {
         toml::Table::try_from(self).map_err(|e| ConfigError::Serialize {

@@ -3,12 +3,16 @@
 //! their index, VTK frames, the packing pictures at the start and end of the shearing,
 //! then `summary.json` and the figures. A new run, a branch from another run's
 //! checkpoint and a resume all end in the same loop; the `shearband` command and the
-//! study call them in-process, each with its own [`Monitor`].
+//! study call them in-process, each with its own [`Monitor`]. A new run can also lead
+//! others to its tilt ([`run_leading`]): runs that differ only in what is first read
+//! from the tilt on ([`Config::until_tilt`]) are deposited and loaded once, and each is
+//! carried on from there in its own folder ([`run_fork`]), every file as its own run
+//! from the start would have written it.
 
 use std::collections::BTreeMap;
 use std::fs::{self, File};
 use std::io::BufWriter;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use anyhow::{Context, Result, anyhow, bail};
@@ -71,11 +75,179 @@ pub fn run_new(
     labels: BTreeMap<String, String>,
     monitor: &mut dyn Monitor,
 ) -> Result<Summary> {
+    run_leading(config, out, labels, None, monitor)
+}
+
+/// A run to be carried on from another's state at the first instant of its tilt, into
+/// its own folder (see [`Run::follow`]).
+#[derive(Clone, Debug)]
+pub struct Follower {
+    /// Its configuration: the leader's as far as [`Config::until_tilt`] goes.
+    pub config: Config,
+    /// Its folder, which must not hold a run.
+    pub out: PathBuf,
+    /// Its summary's labels.
+    pub labels: BTreeMap<String, String>,
+}
+
+/// The followers a run leads to its tilt, and what takes each one's [`Fork`] (or the
+/// reason there is none) there. Those still in `followers` when the leader ends were
+/// not reached: the leader failed or was interrupted before its tilt.
+pub struct Lead<'a> {
+    /// The followers not yet handed off.
+    pub followers: Vec<Follower>,
+    /// Takes a follower's fork, or the follower and why it could not be forked.
+    pub hand_off: &'a mut dyn FnMut(std::result::Result<Fork, (Follower, anyhow::Error)>),
+}
+
+impl std::fmt::Debug for Lead<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Lead")
+            .field("followers", &self.followers)
+            .finish_non_exhaustive()
+    }
+}
+
+/// A follower at the first instant of its tilt, its folder written up to there as its
+/// own run would have written it: [`run_fork`] carries it on.
+#[derive(Debug)]
+pub struct Fork {
+    out: PathBuf,
+    /// The leader's folder.
+    from: PathBuf,
+    progress: Progress,
+}
+
+impl Fork {
+    /// The follower's folder.
+    #[must_use]
+    pub fn out(&self) -> &Path {
+        &self.out
+    }
+}
+
+/// A run, its summary so far, the time-series rows and the checkpoints its folder holds.
+#[derive(Debug)]
+struct Progress {
+    run: Run,
+    summary: Summary,
+    rows: u64,
+    index: Vec<String>,
+}
+
+impl Progress {
+    /// A run and its summary before their first step's files.
+    fn start(run: Run, summary: Summary) -> Self {
+        Self {
+            run,
+            summary,
+            rows: 0,
+            index: Vec::new(),
+        }
+    }
+}
+
+/// [`run_new`], leading `lead`'s followers (if any) to its tilt and handing each its
+/// [`Fork`] there, before the leader's own sample of that step.
+///
+/// # Errors
+///
+/// As [`run_new`]; a follower that cannot be forked goes to `hand_off` with the reason
+/// and does not stop the leader.
+pub fn run_leading(
+    config: &Config,
+    out: &Path,
+    labels: BTreeMap<String, String>,
+    lead: Option<&mut Lead<'_>>,
+    monitor: &mut dyn Monitor,
+) -> Result<Summary> {
     let run = Run::new(config)?;
     let series = start_folder(out, config)?;
     let mut summary = Summary::new(config);
     summary.labels = labels;
-    drive(out, run, summary, series, 0, Vec::new(), monitor)
+    drive(
+        out,
+        Progress::start(run, summary),
+        series,
+        false,
+        lead,
+        monitor,
+    )
+}
+
+/// Carries `fork` on to its run's end in its folder.
+///
+/// # Errors
+///
+/// A file that cannot be written or the run's own failure.
+pub fn run_fork(fork: Fork, monitor: &mut dyn Monitor) -> Result<Summary> {
+    let series = append_series(&fork.out)?;
+    monitor.log(&format!(
+        "carried on from {} at its tilt (step {}): deposited and loaded once for both",
+        fork.from.display(),
+        fork.progress.run.state().steps()
+    ));
+    drive(&fork.out, fork.progress, series, true, None, monitor)
+}
+
+/// `follower`'s fork from the leader's run, summary, rows and checkpoint index at the
+/// first instant of its tilt, the leader's folder `from` holding everything up to there: the follower's folder gets its
+/// own `config.toml`, the same time series and frames, and each checkpoint with the
+/// follower's configuration and labels in place of the leader's (its state is the same
+/// bits).
+fn fork_folder(
+    from: &Path,
+    (run, summary, rows, index): (&Run, &Summary, u64, &[String]),
+    follower: &Follower,
+) -> Result<Fork> {
+    let run = run.follow(&follower.config)?;
+    let relabel = |summary: &Summary| {
+        let mut summary = summary.clone();
+        summary.config = follower.config.clone();
+        summary.labels = follower.labels.clone();
+        summary
+    };
+    let out = &follower.out;
+    prepare_folder(out, &follower.config)?;
+    fs::copy(from.join("timeseries.csv"), out.join("timeseries.csv"))
+        .context("copying the leader's timeseries.csv")?;
+    for line in index {
+        let file = line.rsplit(',').next().context("a malformed index line")?;
+        let path = from.join("checkpoints").join(file);
+        let bytes = fs::read(&path).with_context(|| format!("reading {}", path.display()))?;
+        let mut checkpoint =
+            Checkpoint::from_bytes(&bytes).map_err(|e| anyhow!("{}: {e}", path.display()))?;
+        checkpoint.run.relabel(&follower.config);
+        checkpoint.summary = relabel(&checkpoint.summary);
+        let bytes = checkpoint.to_bytes().map_err(|e| anyhow!(e))?;
+        write_atomically(&out.join("checkpoints").join(file), &bytes)
+            .context("writing a checkpoint")?;
+    }
+    let index_file = from.join("checkpoints").join("index.csv");
+    if index_file.exists() {
+        fs::copy(&index_file, out.join("checkpoints").join("index.csv"))
+            .context("copying the checkpoint index")?;
+    }
+    let frames = from.join("frames");
+    if frames.exists() {
+        fs::create_dir_all(out.join("frames")).context("creating frames/")?;
+        for entry in fs::read_dir(&frames).context("reading frames/")? {
+            let entry = entry.context("reading frames/")?;
+            fs::copy(entry.path(), out.join("frames").join(entry.file_name()))
+                .context("copying a frame")?;
+        }
+        fs::copy(from.join("frames.pvd"), out.join("frames.pvd")).context("copying frames.pvd")?;
+    }
+    Ok(Fork {
+        out: out.clone(),
+        from: from.to_path_buf(),
+        progress: Progress {
+            run,
+            summary: relabel(summary),
+            rows,
+            index: index.to_vec(),
+        },
+    })
 }
 
 /// Branches a new run into `out` from the checkpoint file `from`, with the overrides
@@ -118,7 +290,14 @@ pub fn run_branch(
         .and_then(Path::file_name)
         .map_or_else(|| "?".to_owned(), |n| n.to_string_lossy().into_owned());
     summary.parent = Some((parent, run.state().steps()));
-    drive(out, run, summary, series, 0, Vec::new(), monitor)
+    drive(
+        out,
+        Progress::start(run, summary),
+        series,
+        false,
+        None,
+        monitor,
+    )
 }
 
 /// The checkpoints listed in `dir/checkpoints/index.csv`, as its lines without the
@@ -169,30 +348,41 @@ pub fn run_resume(out: &Path, monitor: &mut dyn Monitor) -> Result<Summary> {
     let mut cut = kept.join("\n");
     cut.push('\n');
     write_atomically(&series_path, cut.as_bytes()).context("cutting timeseries.csv back")?;
-    let file = fs::OpenOptions::new()
-        .append(true)
-        .open(&series_path)
-        .context("reopening timeseries.csv")?;
-    let series = TimeSeries::append(BufWriter::new(file));
+    let series = append_series(out)?;
     monitor.log(&format!(
         "resuming from {} (step {})",
         path.display(),
         checkpoint.run.state().steps()
     ));
-    drive(
-        out,
-        checkpoint.run,
-        checkpoint.summary,
-        series,
-        checkpoint.rows,
-        lines,
-        monitor,
-    )
+    let progress = Progress {
+        run: checkpoint.run,
+        summary: checkpoint.summary,
+        rows: checkpoint.rows,
+        index: lines,
+    };
+    drive(out, progress, series, false, None, monitor)
+}
+
+/// The time series in `out`, reopened to append.
+fn append_series(out: &Path) -> Result<TimeSeries<BufWriter<File>>> {
+    let file = fs::OpenOptions::new()
+        .append(true)
+        .open(out.join("timeseries.csv"))
+        .context("reopening timeseries.csv")?;
+    Ok(TimeSeries::append(BufWriter::new(file)))
 }
 
 /// Prepares a new run folder: refuses one that holds a run, writes the configuration
 /// and starts the time series.
 fn start_folder(out: &Path, config: &Config) -> Result<TimeSeries<BufWriter<File>>> {
+    prepare_folder(out, config)?;
+    let file = File::create(out.join("timeseries.csv")).context("creating timeseries.csv")?;
+    TimeSeries::new(BufWriter::new(file)).context("writing timeseries.csv")
+}
+
+/// Refuses a folder that holds a run; creates it with its `checkpoints/` and writes the
+/// configuration.
+fn prepare_folder(out: &Path, config: &Config) -> Result<()> {
     if out.join("timeseries.csv").exists() {
         bail!(
             "{} already holds a run; choose another --out, or --resume it",
@@ -204,9 +394,7 @@ fn start_folder(out: &Path, config: &Config) -> Result<TimeSeries<BufWriter<File
     let text = config
         .to_toml_string()
         .context("writing the configuration")?;
-    write_atomically(&out.join("config.toml"), text.as_bytes()).context("writing config.toml")?;
-    let file = File::create(out.join("timeseries.csv")).context("creating timeseries.csv")?;
-    TimeSeries::new(BufWriter::new(file)).context("writing timeseries.csv")
+    write_atomically(&out.join("config.toml"), text.as_bytes()).context("writing config.toml")
 }
 
 /// Writes a checkpoint of `run` and lists it in the index, both atomically.
@@ -247,17 +435,25 @@ fn picture(out: &Path, run: &Run, name: &str, title: &str) -> Result<()> {
     write_atomically(&out.join(name), svg.as_bytes()).with_context(|| format!("writing {name}"))
 }
 
-/// Steps `run` to its end, writing the time series, the checkpoints, the frames, the
-/// pictures, the summary and the figures; returns the summary.
+/// Steps `progress`'s run to its end, writing the time series, the checkpoints, the
+/// frames, the pictures, the summary and the figures; returns the summary. With
+/// `mid_step`, the run has just taken a step whose sample and files are still to be
+/// written (a fork). A `lead`'s followers are forked at the first step that starts the
+/// tilt, before its sample.
 fn drive(
     out: &Path,
-    mut run: Run,
-    mut summary: Summary,
+    progress: Progress,
     mut series: TimeSeries<BufWriter<File>>,
-    mut rows: u64,
-    mut index: Vec<String>,
+    mid_step: bool,
+    mut lead: Option<&mut Lead<'_>>,
     monitor: &mut dyn Monitor,
 ) -> Result<Summary> {
+    let Progress {
+        mut run,
+        mut summary,
+        mut rows,
+        mut index,
+    } = progress;
     let config = summary.config.clone();
     let started = Instant::now();
     let steps_at_start = run.state().steps();
@@ -269,12 +465,25 @@ fn drive(
     let mut sampled_at = None;
     let mut last_slope = run.slope_deg();
     let mut pictured = out.join(PICTURE_START).exists();
+    let mut stepped = mid_step;
     let result = loop {
-        if run.is_finished() {
-            break Ok(());
+        if !stepped {
+            if run.is_finished() {
+                break Ok(());
+            }
+            if let Err(e) = run.step() {
+                break Err(e);
+            }
         }
-        if let Err(e) = run.step() {
-            break Err(e);
+        stepped = false;
+        if let Some(lead) = lead.as_deref_mut() {
+            if !lead.followers.is_empty() && run.phase() >= Phase::Tilt {
+                let leader = (&run, &summary, rows, index.as_slice());
+                for follower in std::mem::take(&mut lead.followers) {
+                    let fork = fork_folder(out, leader, &follower).map_err(|e| (follower, e));
+                    (lead.hand_off)(fork);
+                }
+            }
         }
         let steps = run.state().steps();
         if steps % every == 0 {

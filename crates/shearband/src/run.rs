@@ -105,6 +105,12 @@ pub enum RunError {
         /// What it tried to change.
         what: String,
     },
+    /// A run cannot be carried on from this one ([`Run::follow`]).
+    #[error("a run cannot follow this one: {why}")]
+    Follow {
+        /// Why not.
+        why: String,
+    },
     /// A grain left the band (above the upper block's back or below the lower's).
     #[error("step {step} (t = {t_s} s): grain {grain} left the band at y = {y_m} m")]
     Escaped {
@@ -525,6 +531,59 @@ impl Run {
             }
         }
         Ok(run)
+    }
+
+    /// This run, at the first instant of its tilt, carried on as a run of `config`: the
+    /// same bits as a run of `config` from the start would have now, when the two
+    /// configurations agree on [`Config::until_tilt`]. What differs is first read from
+    /// here on, except the water's closing at this instant: it is closed now if `config`
+    /// closes it before the tilt, and opened again otherwise (the closing sets only the
+    /// water, the blocks and their counters, which stay at zero while it is open). So a
+    /// study settles a band once for all the runs that differ only in the tilt's
+    /// conditions, the heating or the blocks.
+    ///
+    /// # Errors
+    ///
+    /// [`RunError::Follow`] if the run is not at its tilt's first instant or the
+    /// configurations differ before it, [`RunError::Config`] for an invalid `config`, or
+    /// the closing's failure.
+    pub fn follow(&self, config: &Config) -> Result<Self, RunError> {
+        config.validate()?;
+        let now = self.state.time_s();
+        if self.phase != Phase::Tilt || self.tilt_start_s != Some(now) {
+            return Err(RunError::Follow {
+                why: format!(
+                    "it is not at its tilt's first instant ({} at t = {now} s)",
+                    self.phase.name()
+                ),
+            });
+        }
+        if config.until_tilt() != self.config.until_tilt() {
+            return Err(RunError::Follow {
+                why: "the configurations differ before the tilt".to_owned(),
+            });
+        }
+        let mut run = self.clone();
+        run.config = config.clone();
+        match (config.water.close, run.water.is_some()) {
+            (Closing::BeforeTilt, false) => run.close_water()?,
+            (Closing::AfterTilt, true) => {
+                run.water = None;
+                run.blocks = None;
+                run.blocks_pending_s = 0.0;
+                run.blocks_pending_steps = 0;
+            }
+            _ => {}
+        }
+        Ok(run)
+    }
+
+    /// Puts `config` in place of the run's own, before its tilt, where the two agree on
+    /// [`Config::until_tilt`]: the run is then what a run of `config` would be (a
+    /// follower's copy of its leader's checkpoints).
+    pub(crate) fn relabel(&mut self, config: &Config) {
+        debug_assert!(self.phase < Phase::Tilt && config.until_tilt() == self.config.until_tilt());
+        self.config = config.clone();
     }
 
     /// The blocks' columns, once the water has closed.

@@ -4,13 +4,22 @@
 //! tables and figures built from the run folders ([`collect`]). A study folder is
 //! resumable: a run with a summary is kept, one with checkpoints is resumed, any other
 //! is started again.
+//!
+//! Runs to be started that differ only in what a run first reads at its tilt
+//! ([`Config::until_tilt`]: the heating, the water's closing, the blocks, the slope and
+//! tilt rate, the end of the run) are deposited and loaded once: the first leads the
+//! others to its tilt, where each is forked into its own folder and carried on by
+//! itself ([`folder::run_leading`]). Every file is as the run from the start would have
+//! written it, but a follower's `wall_s` and `polygon_steps_per_s` count only its own
+//! steps, from the tilt. The default study settles each thickness's seed-1 band once for
+//! its three runs.
 
 pub mod cli;
 pub mod collect;
 pub mod plan;
 pub mod spec;
 
-use std::collections::VecDeque;
+use std::collections::{BTreeMap, VecDeque};
 use std::fs;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -25,7 +34,7 @@ pub use spec::{Branch, Job, Part, Role, Spec, SpecError};
 
 use crate::config::Config;
 use crate::figures::Columns;
-use crate::folder::{self, Monitor};
+use crate::folder::{self, Follower, Fork, Lead, Monitor};
 use crate::output::Summary;
 use crate::run::Run;
 
@@ -74,10 +83,22 @@ pub struct Report {
 }
 
 /// A unit of work for the pool.
-#[derive(Clone, Debug)]
+#[derive(Debug)]
 enum Work {
-    /// A run from the start.
-    Fresh(Box<Job>),
+    /// A run from the start, leading `followers` to its tilt.
+    Fresh {
+        /// The run.
+        job: Box<Job>,
+        /// The runs that differ from it only from the tilt on.
+        followers: Vec<Job>,
+    },
+    /// A follower, forked at its leader's tilt.
+    Follow {
+        /// The run.
+        job: Box<Job>,
+        /// Its state and folder at the tilt.
+        fork: Box<Fork>,
+    },
     /// A branch, once its tilt is done.
     Branch {
         /// The tilt's folder name.
@@ -92,10 +113,59 @@ enum Work {
 impl Work {
     fn name(&self) -> &str {
         match self {
-            Self::Fresh(job) => &job.name,
+            Self::Fresh { job, .. } | Self::Follow { job, .. } => &job.name,
             Self::Branch { branch, .. } => &branch.name,
         }
     }
+
+    /// The run's job, but for a branch.
+    fn job(&self) -> Option<&Job> {
+        match self {
+            Self::Fresh { job, .. } | Self::Follow { job, .. } => Some(job),
+            Self::Branch { .. } => None,
+        }
+    }
+}
+
+/// `jobs` as work in their order, each run to be started from scratch (no summary or
+/// checkpoint in its folder) leading the later ones whose configurations agree with its
+/// own until the tilt. A follower's unfinished folder is cleared now: it will be
+/// written by its fork.
+fn lead_groups(jobs: Vec<Job>, runs: &Path) -> Result<Vec<Work>> {
+    let mut work: Vec<Work> = Vec::new();
+    // The index in `work` of each fresh leader, by its configuration until the tilt.
+    let mut leaders: Vec<(Config, usize)> = Vec::new();
+    for job in jobs {
+        let dir = runs.join(&job.name);
+        let fresh =
+            !dir.join("summary.json").exists() && folder::checkpoint_index(&dir)?.is_empty();
+        let key = job.config.until_tilt();
+        let leader = leaders
+            .iter()
+            .find(|(k, _)| fresh && *k == key)
+            .map(|&(_, i)| i);
+        match leader {
+            Some(i) => {
+                if dir.exists() {
+                    fs::remove_dir_all(&dir)
+                        .with_context(|| format!("clearing the unfinished {}", dir.display()))?;
+                }
+                if let Work::Fresh { followers, .. } = &mut work[i] {
+                    followers.push(job);
+                }
+            }
+            None => {
+                if fresh {
+                    leaders.push((key, work.len()));
+                }
+                work.push(Work::Fresh {
+                    job: Box::new(job),
+                    followers: Vec::new(),
+                });
+            }
+        }
+    }
+    Ok(work)
 }
 
 /// The queue the workers share.
@@ -127,16 +197,14 @@ pub fn run(spec: &Spec, options: &Options, interrupted: &AtomicBool) -> Result<R
             Role::Tilt { branches, .. } => 1 + branches.len(),
         })
         .sum();
-    // Tilts first: their branches come after them.
+    // Tilts first: their branches come after them, and they lead the runs that share
+    // their bands.
     let (tilts, others): (Vec<Job>, Vec<Job>) = jobs
         .into_iter()
         .partition(|j| matches!(j.role, Role::Tilt { .. }));
+    let work = lead_groups(tilts.into_iter().chain(others).collect(), &runs)?;
     let queue = Mutex::new(Queue {
-        work: tilts
-            .into_iter()
-            .chain(others)
-            .map(|j| Work::Fresh(Box::new(j)))
-            .collect(),
+        work: work.into(),
         ..Queue::default()
     });
     let wake = Condvar::new();
@@ -157,10 +225,12 @@ pub fn run(spec: &Spec, options: &Options, interrupted: &AtomicBool) -> Result<R
         options,
         multi: &multi,
         interrupted,
+        queue: &queue,
+        wake: &wake,
     };
     std::thread::scope(|scope| {
         for _ in 0..threads {
-            scope.spawn(|| worker(&queue, &wake, &context, &overall));
+            scope.spawn(|| worker(&context, &overall));
         }
     });
     overall.finish_and_clear();
@@ -202,10 +272,37 @@ struct Shared<'a> {
     options: &'a Options,
     multi: &'a MultiProgress,
     interrupted: &'a AtomicBool,
+    queue: &'a Mutex<Queue>,
+    wake: &'a Condvar,
+}
+
+impl Shared<'_> {
+    /// A line of run `name`'s log on stderr, above the bars (none when quiet).
+    fn log(&self, name: &str, line: &str) {
+        if self.options.quiet {
+            return;
+        }
+        let line = format!("{name}: {}", line.trim_start());
+        if self.options.bars {
+            self.multi.suspend(|| eprintln!("{line}"));
+        } else {
+            eprintln!("{line}");
+        }
+    }
+
+    /// Puts `work` first in the queue (a follower forked, or one whose leader did not
+    /// reach its tilt) and wakes a worker for it.
+    fn push_front(&self, work: Work) {
+        if let Ok(mut q) = self.queue.lock() {
+            q.work.push_front(work);
+        }
+        self.wake.notify_all();
+    }
 }
 
 /// Takes work from the queue until it is empty and nothing running can add to it.
-fn worker(queue: &Mutex<Queue>, wake: &Condvar, context: &Shared<'_>, overall: &ProgressBar) {
+fn worker(context: &Shared<'_>, overall: &ProgressBar) {
+    let (queue, wake) = (context.queue, context.wake);
     loop {
         let work = {
             let Ok(mut q) = queue.lock() else { return };
@@ -227,7 +324,12 @@ fn worker(queue: &Mutex<Queue>, wake: &Condvar, context: &Shared<'_>, overall: &
             }
         };
         let name = work.name().to_owned();
-        let outcome = execute(&work, context);
+        // A failed tilt's branches are not run.
+        let branches: Vec<String> = match work.job().map(|j| &j.role) {
+            Some(Role::Tilt { branches, .. }) => branches.iter().map(|b| b.name.clone()).collect(),
+            _ => Vec::new(),
+        };
+        let outcome = execute(work, context);
         let Ok(mut q) = queue.lock() else { return };
         q.running -= 1;
         match outcome {
@@ -245,18 +347,11 @@ fn worker(queue: &Mutex<Queue>, wake: &Condvar, context: &Shared<'_>, overall: &
                 }
             }
             Err(e) => {
-                let branches = match &work {
-                    Work::Fresh(job) => match &job.role {
-                        Role::Tilt { branches, .. } => branches.as_slice(),
-                        Role::Run => &[],
-                    },
-                    Work::Branch { .. } => &[],
-                };
                 for b in branches {
                     overall.inc(1);
                     q.report
                         .skipped
-                        .push((b.name.clone(), format!("its tilt {name} failed")));
+                        .push((b, format!("its tilt {name} failed")));
                 }
                 q.report.failed.push((name, format!("{e:#}")));
             }
@@ -272,45 +367,47 @@ type BranchWork = std::result::Result<Work, (String, String)>;
 
 /// Runs one piece of work to its end (or keeps it, if it is done); a tilt returns its
 /// branches.
-fn execute(work: &Work, context: &Shared<'_>) -> Result<Vec<BranchWork>> {
+fn execute(work: Work, context: &Shared<'_>) -> Result<Vec<BranchWork>> {
     let dir = context.runs.join(work.name());
     let mut monitor = StudyMonitor::new(work.name(), context);
-    let kept = dir.join("summary.json").exists() || !folder::checkpoint_index(&dir)?.is_empty();
-    if kept {
-        same_configuration(&dir, &expected_config(work, context)?)?;
-    }
-    let summary = if let Some(summary) = finished(&dir)? {
-        monitor.log("already done: kept");
-        summary
-    } else if !folder::checkpoint_index(&dir)?.is_empty() {
-        folder::run_resume(&dir, &mut monitor)?
-    } else {
-        if dir.exists() {
-            fs::remove_dir_all(&dir)
-                .with_context(|| format!("clearing the unfinished {}", dir.display()))?;
+    let (summary, job) = match work {
+        Work::Follow { job, fork } => (folder::run_fork(*fork, &mut monitor)?, Some(job)),
+        Work::Fresh { job, followers } => {
+            let summary = match kept(&dir, || Ok(job.config.clone()), &mut monitor)? {
+                Some(summary) => {
+                    for follower in followers {
+                        context.push_front(alone(follower));
+                    }
+                    summary
+                }
+                None => lead(&job, followers, context, &mut monitor)?,
+            };
+            (summary, Some(job))
         }
-        match work {
-            Work::Fresh(job) => {
-                folder::run_new(&job.config, &dir, job.labels.clone(), &mut monitor)?
-            }
-            Work::Branch {
-                tilt,
-                margin_deg,
-                branch,
-            } => {
-                let (checkpoint, sets) = branch_sets(context, tilt, *margin_deg, branch)?;
-                folder::run_branch(
-                    &checkpoint,
-                    &dir,
-                    &sets,
-                    branch.labels.clone(),
-                    &mut monitor,
-                )?
-            }
+        Work::Branch {
+            tilt,
+            margin_deg,
+            branch,
+        } => {
+            let expected = || expected_branch_config(context, &tilt, margin_deg, &branch);
+            let summary = match kept(&dir, expected, &mut monitor)? {
+                Some(summary) => summary,
+                None => {
+                    let (checkpoint, sets) = branch_sets(context, &tilt, margin_deg, &branch)?;
+                    folder::run_branch(
+                        &checkpoint,
+                        &dir,
+                        &sets,
+                        branch.labels.clone(),
+                        &mut monitor,
+                    )?
+                }
+            };
+            (summary, None)
         }
     };
     monitor.done(&summary);
-    let Work::Fresh(job) = work else {
+    let Some(job) = job else {
         return Ok(Vec::new());
     };
     let Role::Tilt {
@@ -346,23 +443,113 @@ fn execute(work: &Work, context: &Shared<'_>) -> Result<Vec<BranchWork>> {
         .collect())
 }
 
-/// The configuration `work` runs: its job's, or for a branch its tilt's with the
-/// branch's overrides and the held slope.
-fn expected_config(work: &Work, context: &Shared<'_>) -> Result<Config> {
-    match work {
-        Work::Fresh(job) => Ok(job.config.clone()),
-        Work::Branch {
-            tilt,
-            margin_deg,
-            branch,
-        } => {
-            let mut config = read_config(&context.runs.join(tilt))?;
-            for set in branch_sets(context, tilt, *margin_deg, branch)?.1 {
-                config.set(&set).with_context(|| set.clone())?;
-            }
-            Ok(config)
-        }
+/// The summary of the run in `dir` if it is done, or done now by resuming it from its
+/// last checkpoint; `None` (the folder cleared) if it is to be started. A folder kept or
+/// resumed must hold the `expected` configuration.
+fn kept(
+    dir: &Path,
+    expected: impl FnOnce() -> Result<Config>,
+    monitor: &mut StudyMonitor<'_>,
+) -> Result<Option<Summary>> {
+    let resumable = !folder::checkpoint_index(dir)?.is_empty();
+    if resumable || dir.join("summary.json").exists() {
+        same_configuration(dir, &expected()?)?;
     }
+    if let Some(summary) = finished(dir)? {
+        monitor.log("already done: kept");
+        Ok(Some(summary))
+    } else if resumable {
+        folder::run_resume(dir, monitor).map(Some)
+    } else {
+        if dir.exists() {
+            fs::remove_dir_all(dir)
+                .with_context(|| format!("clearing the unfinished {}", dir.display()))?;
+        }
+        Ok(None)
+    }
+}
+
+/// `job` to run by itself, from the start.
+fn alone(job: Job) -> Work {
+    Work::Fresh {
+        job: Box::new(job),
+        followers: Vec::new(),
+    }
+}
+
+/// Runs `job` from the start, leading `followers` to its tilt: each fork goes to the
+/// front of the queue; a follower that could not be forked, or that the leader did not
+/// lead as far (it failed or was interrupted before its tilt), is queued to run alone.
+fn lead(
+    job: &Job,
+    followers: Vec<Job>,
+    context: &Shared<'_>,
+    monitor: &mut StudyMonitor<'_>,
+) -> Result<Summary> {
+    let folders: Vec<Follower> = followers
+        .iter()
+        .map(|j| Follower {
+            config: j.config.clone(),
+            out: context.runs.join(&j.name),
+            labels: j.labels.clone(),
+        })
+        .collect();
+    let mut waiting: BTreeMap<PathBuf, Job> = followers
+        .into_iter()
+        .map(|j| (context.runs.join(&j.name), j))
+        .collect();
+    let result = {
+        let mut hand_off = |fork: std::result::Result<Fork, (Follower, anyhow::Error)>| {
+            let (out, work) = match fork {
+                Ok(fork) => (fork.out().to_path_buf(), Ok(fork)),
+                Err((follower, e)) => (follower.out, Err(e)),
+            };
+            let Some(job) = waiting.remove(&out) else {
+                return;
+            };
+            context.push_front(match work {
+                Ok(fork) => Work::Follow {
+                    job: Box::new(job),
+                    fork: Box::new(fork),
+                },
+                Err(e) => {
+                    context.log(&job.name, &format!("not forked, run alone: {e:#}"));
+                    alone(job)
+                }
+            });
+        };
+        let mut lead = Lead {
+            followers: folders,
+            hand_off: &mut hand_off,
+        };
+        let dir = context.runs.join(&job.name);
+        folder::run_leading(
+            &job.config,
+            &dir,
+            job.labels.clone(),
+            Some(&mut lead),
+            monitor,
+        )
+    };
+    for job in waiting.into_values() {
+        context.push_front(alone(job));
+    }
+    result
+}
+
+/// The configuration a branch runs: its tilt's with the branch's overrides and the held
+/// slope.
+fn expected_branch_config(
+    context: &Shared<'_>,
+    tilt: &str,
+    margin_deg: f64,
+    branch: &Branch,
+) -> Result<Config> {
+    let mut config = read_config(&context.runs.join(tilt))?;
+    for set in branch_sets(context, tilt, margin_deg, branch)?.1 {
+        config.set(&set).with_context(|| set.clone())?;
+    }
+    Ok(config)
 }
 
 /// A branch's checkpoint in its tilt's folder and its overrides: the branch's own, then
@@ -574,14 +761,6 @@ impl Monitor for StudyMonitor<'_> {
     }
 
     fn log(&mut self, line: &str) {
-        if self.context.options.quiet {
-            return;
-        }
-        let line = format!("{}: {}", self.name, line.trim_start());
-        if self.context.options.bars {
-            self.context.multi.suspend(|| eprintln!("{line}"));
-        } else {
-            eprintln!("{line}");
-        }
+        self.context.log(&self.name, line);
     }
 }

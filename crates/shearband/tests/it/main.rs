@@ -2,6 +2,7 @@
 mod blocks;
 mod cli;
 mod config;
+mod fork;
 mod packing;
 mod plan;
 mod rice;
