@@ -134,6 +134,63 @@ impl<const N: usize> Terms<N> {
                 *slot += weight * x;
             }
         }
+        Sums::from(acc)
+    }
+
+    /// [`Terms::sums`] of `self` over `a_pow`, `b_pow` and of `other` over `c_pow`,
+    /// `d_pow`, taken side by side: the same bits as two calls of [`Terms::sums`].
+    ///
+    /// Each sum adds its terms in table order, a chain of 34 to 43 dependent additions
+    /// that is the critical path of a state; two states' chains one after the other keep
+    /// the core waiting on each addition. Taken in chunks of [`CHUNK`] terms, one of each
+    /// table in turn, each table's terms in the same order as before, the two chains run
+    /// at once: at 373.15 K a saturation (region 1 and region 2 at p_s, `State::from_tx`)
+    /// takes 195 ns in place of 220, the warm two-phase (u,v) solve 410 ns in place of 475.
+    //
+    // Out of line: inlined into a caller, LLVM's vectorizer pairs the accumulators to suit
+    // the caller's arithmetic and shuffles them on every term.
+    #[inline(never)]
+    pub(crate) fn sums_beside<const M: usize>(
+        &self,
+        a_pow: &[f64],
+        b_pow: &[f64],
+        other: &Terms<M>,
+        c_pow: &[f64],
+        d_pow: &[f64],
+    ) -> (Sums, Sums) {
+        let (mut acc, mut other_acc) = ([0.0; 6], [0.0; 6]);
+        let mut start = 0;
+        while start < N.max(M) {
+            self.accumulate(start, start + CHUNK, a_pow, b_pow, &mut acc);
+            other.accumulate(start, start + CHUNK, c_pow, d_pow, &mut other_acc);
+            start += CHUNK;
+        }
+        (Sums::from(acc), Sums::from(other_acc))
+    }
+
+    /// Adds the terms `lo..hi` of the table (as far as it goes) to `acc`, in order, as
+    /// [`Terms::sums`] adds them.
+    #[inline(always)]
+    fn accumulate(&self, lo: usize, hi: usize, a_pow: &[f64], b_pow: &[f64], acc: &mut [f64; 6]) {
+        let (lo, hi) = (lo.min(N), hi.min(N));
+        for (&(i, j), w) in self.idx[lo..hi].iter().zip(&self.weights[lo..hi]) {
+            let x = a_pow[i] * b_pow[j];
+            for (slot, weight) in acc.iter_mut().zip(w) {
+                *slot += weight * x;
+            }
+        }
+    }
+}
+
+/// Terms a chunk of [`Terms::sums_beside`] takes from each table. Two chunks, about 550
+/// instructions, fit in the out-of-order window of a current core; with the two tables
+/// of a saturation below 623.15 K (34 and 43 terms), the warm two-phase (u,v) solve
+/// takes 410–420 ns with chunks of 17 to 22 terms, 420–430 ns with 12, 14 or 26, 440 ns
+/// with 8 (the loop's overhead).
+const CHUNK: usize = 17;
+
+impl From<[f64; 6]> for Sums {
+    fn from(acc: [f64; 6]) -> Sums {
         Sums {
             s: acc[0],
             si: acc[1],

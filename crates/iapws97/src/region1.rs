@@ -1,7 +1,7 @@
 //! Region 1, compressed liquid: the basic equation g(p,T) (R7-97 Eq. 7).
 
 use crate::coef::R1;
-use crate::point::{Gibbs, Point, Terms, powers};
+use crate::point::{Gibbs, Point, Sums, Terms, powers};
 
 /// Reducing pressure p* = 16.53 MPa (R7-97 Eq. 7).
 const P_STAR: f64 = 16.53e6;
@@ -9,7 +9,48 @@ const P_STAR: f64 = 16.53e6;
 const T_STAR: f64 = 1386.0;
 
 /// The terms of Eq. 7 for the power tables below: (7.1 − π)^0… and (τ − 1.222)^−41….
-static TERMS: Terms<34> = Terms::new(&R1, 0, -41);
+pub(crate) static TERMS: Terms<34> = Terms::new(&R1, 0, -41);
+
+/// Eq. 7 at one (p, T) up to its sums: the power tables of a = 7.1 − π and b = τ − 1.222
+/// that [`TERMS`] is summed over, and what the state is then built from.
+pub(crate) struct Prepared {
+    p: f64,
+    t: f64,
+    pi: f64,
+    tau: f64,
+    a: f64,
+    b: f64,
+    pub(crate) a_pow: [f64; 33],
+    pub(crate) b_pow: [f64; 59],
+}
+
+impl Prepared {
+    /// The power tables at pressure `p` (Pa) and temperature `t` (K).
+    #[inline]
+    pub(crate) fn new(p: f64, t: f64) -> Prepared {
+        let pi = p / P_STAR;
+        let tau = T_STAR / t;
+        let a = 7.1 - pi;
+        let b = tau - 1.222;
+        Prepared {
+            p,
+            t,
+            pi,
+            tau,
+            a,
+            b,
+            a_pow: powers::<33>(a, 0),
+            b_pow: powers::<59>(b, -41),
+        }
+    }
+
+    /// The state from the sums `s` of [`TERMS`] over the tables.
+    #[inline]
+    pub(crate) fn point(&self, s: Sums) -> Point {
+        let g = gibbs_from(s, self.a, self.b);
+        Point::from_gibbs(self.p, self.t, self.pi, self.tau, g)
+    }
+}
 
 /// γ(π, τ) = Σ nᵢ (7.1 − π)^Iᵢ (τ − 1.222)^Jᵢ and its derivatives (R7-97 Eq. 7, Table 4).
 #[inline]
@@ -18,8 +59,14 @@ fn gibbs(pi: f64, tau: f64) -> Gibbs {
     let b = tau - 1.222;
     let a_pow = powers::<33>(a, 0);
     let b_pow = powers::<59>(b, -41);
-    let s = TERMS.sums(&a_pow, &b_pow);
-    // The sums are taken in a = 7.1 − π and b = τ − 1.222; dγ/dπ = −dγ/da.
+    gibbs_from(TERMS.sums(&a_pow, &b_pow), a, b)
+}
+
+/// γ and its derivatives from the sums `s` of [`TERMS`] taken in `a` = 7.1 − π and
+/// `b` = τ − 1.222.
+#[inline]
+fn gibbs_from(s: Sums, a: f64, b: f64) -> Gibbs {
+    // dγ/dπ = −dγ/da.
     Gibbs {
         g: s.s,
         gp: -s.si / a,

@@ -71,12 +71,13 @@ fn t_at_pressure(p: f64) -> (f64, f64) {
 
 fn build(t: f64, p: f64, dpdt: f64) -> Result<Saturation, Error> {
     if t <= T_13 {
+        let (liquid, vapour) = phases_below_62315(p, t);
         return Ok(Saturation {
             t,
             p,
             dpdt,
-            liquid: region1::point(p, t),
-            vapour: region2::point(p, t),
+            liquid,
+            vapour,
             iterations: 0,
         });
     }
@@ -98,6 +99,22 @@ fn build(t: f64, p: f64, dpdt: f64) -> Result<Saturation, Error> {
         return Ok(sat);
     }
     solved(t, p, dpdt)
+}
+
+/// The saturated liquid (region 1) and vapour (region 2) at `p`, `t`: `region1::point`
+/// and `region2::point` bit for bit, with the two equations' sums taken side by side
+/// (see `Terms::sums_beside`).
+fn phases_below_62315(p: f64, t: f64) -> (Point, Point) {
+    let liquid = region1::Prepared::new(p, t);
+    let vapour = region2::Prepared::new(p, t);
+    let (liquid_sums, vapour_sums) = region1::TERMS.sums_beside(
+        &liquid.a_pow,
+        &liquid.b_pow,
+        &region2::RESIDUAL,
+        &vapour.a_pow,
+        &vapour.b_pow,
+    );
+    (liquid.point(liquid_sums), vapour.point(vapour_sums))
 }
 
 /// A mixture's saturation line about its T, kept in its [`State`] for the warm (h,s)
@@ -446,6 +463,20 @@ mod tests {
         assert_eq!(none.liquid.v.to_bits(), cold.liquid.v.to_bits());
         assert_eq!(none.vapour.v.to_bits(), cold.vapour.v.to_bits());
         assert_eq!(none.t.to_bits(), cold.t.to_bits());
+    }
+
+    /// The phases below 623.15 K, their two equations' sums taken side by side, are
+    /// `region1::point` and `region2::point` bit for bit.
+    #[test]
+    fn phases_side_by_side_are_each_equation_bit_for_bit() {
+        let mut t = crate::constants::T_MIN;
+        while t <= T_13 {
+            let p = region4::p_sat(t);
+            let (liquid, vapour) = phases_below_62315(p, t);
+            assert_eq!(liquid, region1::point(p, t), "T = {t}");
+            assert_eq!(vapour, region2::point(p, t), "T = {t}");
+            t += 0.0731;
+        }
     }
 
     /// Phases are kept only where a density is solved for, and 1 K short of T_c.
