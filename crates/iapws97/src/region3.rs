@@ -3,7 +3,7 @@
 
 use crate::coef::{R3, R3_N1};
 use crate::constants::{R, RHOC, TC};
-use crate::point::{Helmholtz, Point, Terms, powers};
+use crate::point::{Helmholtz, Point, Sums, Terms, powers};
 use crate::solve::{self, Outcome, Tolerance};
 
 /// The terms of Eq. 28 after n₁, for power tables from δ⁰ and τ⁰.
@@ -14,7 +14,12 @@ static TERMS: Terms<39> = Terms::new(&R3, 0, 0);
 fn helmholtz(delta: f64, tau: f64) -> Helmholtz {
     let d_pow = powers::<12>(delta, 0);
     let t_pow = powers::<27>(tau, 0);
-    let s = TERMS.sums(&d_pow, &t_pow);
+    helmholtz_from(TERMS.sums(&d_pow, &t_pow), delta, tau)
+}
+
+/// φ and its derivatives from the sums `s` of [`TERMS`] at `delta`, `tau`.
+#[inline]
+fn helmholtz_from(s: Sums, delta: f64, tau: f64) -> Helmholtz {
     Helmholtz {
         f: R3_N1 * delta.ln() + s.s,
         fd: (R3_N1 + s.si) / delta,
@@ -33,12 +38,25 @@ pub(crate) fn point(rho: f64, t: f64) -> Point {
     Point::from_helmholtz(rho, t, delta, tau, helmholtz(delta, tau))
 }
 
+/// The states at densities `rho` and `other` (kg/m³) on one isotherm `t` (K): [`point`]
+/// at each, bit for bit, with the two sums taken side by side (see `Terms::sums_beside`).
+pub(crate) fn points_beside(rho: f64, other: f64, t: f64) -> (Point, Point) {
+    let tau = TC / t;
+    let t_pow = powers::<27>(tau, 0);
+    let (delta, other_delta) = (rho / RHOC, other / RHOC);
+    let (d_pow, other_pow) = (powers::<12>(delta, 0), powers::<12>(other_delta, 0));
+    let (s, other_s) = TERMS.sums_beside(&d_pow, &t_pow, &TERMS, &other_pow, &t_pow);
+    let state =
+        |rho, delta, s| Point::from_helmholtz(rho, t, delta, tau, helmholtz_from(s, delta, tau));
+    (state(rho, delta, s), state(other, other_delta, other_s))
+}
+
 /// Newton steps on the isotherm polynomial allowed each root before [`Isotherm::newton`]
 /// gives up.
 const MAX_STEPS: u32 = 12;
 
 /// A Newton step this small (relative to δ) ends the iteration: Newton squares the error,
-/// so the one left after it is of order 1e-16 of δ, at the round-off [`Isotherm::check`]
+/// so the one left after it is of order 1e-16 of δ, at the round-off [`Isotherm::check_both`]
 /// allows.
 const SETTLED_STEP: f64 = 1e-8;
 
@@ -145,10 +163,18 @@ impl Isotherm {
         f64::EPSILON * self.scale * delta * (R3_N1.abs() + Isotherm::sum(&self.magnitude, &d))
     }
 
-    /// The full state at `delta` if it passes `p` within round-off on the stable branch.
-    pub(crate) fn check(&self, p: f64, delta: f64) -> Option<Point> {
-        let pt = point(delta * RHOC, self.t);
-        ((pt.p - p).abs() <= self.round_off(delta) && pt.kappa_t > 0.0).then_some(pt)
+    /// The full states at the liquid's and the vapour's `delta`, evaluated side by side
+    /// ([`points_beside`]), if both pass `p` within round-off on the stable branch.
+    pub(crate) fn check_both(&self, p: f64, delta: [f64; 2]) -> Option<(Point, Point)> {
+        let (liquid, vapour) = points_beside(delta[0] * RHOC, delta[1] * RHOC, self.t);
+        (self.passes(p, delta[0], &liquid) && self.passes(p, delta[1], &vapour))
+            .then_some((liquid, vapour))
+    }
+
+    /// Whether `pt`, the state at `delta`, passes `p` within round-off on the stable
+    /// branch.
+    fn passes(&self, p: f64, delta: f64, pt: &Point) -> bool {
+        (pt.p - p).abs() <= self.round_off(delta) && pt.kappa_t > 0.0
     }
 }
 
@@ -318,5 +344,22 @@ pub(crate) fn saturated_densities(t: f64, p_s: f64) -> Result<(Point, Point, u32
         Ok((liquid, vapour, iterations))
     } else {
         Err(DensityError::NoRoot)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Two states on an isotherm taken side by side are [`point`] at each, bit for bit.
+    #[test]
+    fn points_beside_are_each_point_bit_for_bit() {
+        for t in [623.15, 630.0, 640.0, 646.0, 647.0, 700.0, 863.0] {
+            for (rho, other) in [(600.0, 100.0), (322.0, 322.0), (40.0, 760.0)] {
+                let (a, b) = points_beside(rho, other, t);
+                assert_eq!(a, point(rho, t), "T = {t}, ρ = {rho}");
+                assert_eq!(b, point(other, t), "T = {t}, ρ = {other}");
+            }
+        }
     }
 }

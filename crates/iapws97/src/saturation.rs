@@ -288,10 +288,8 @@ fn solved(t: f64, p: f64, dpdt: f64) -> Result<Saturation, Error> {
 fn settled(t: f64, p: f64, dpdt: f64, starts: (f64, f64)) -> Option<Saturation> {
     let isotherm = Isotherm::new(t);
     let (liquid_start, vapour_start) = starts;
-    let ([liquid_delta, vapour_delta], iterations) =
-        isotherm.newton(p, [liquid_start / RHOC, vapour_start / RHOC])?;
-    let liquid = isotherm.check(p, liquid_delta)?;
-    let vapour = isotherm.check(p, vapour_delta)?;
+    let (deltas, iterations) = isotherm.newton(p, [liquid_start / RHOC, vapour_start / RHOC])?;
+    let (liquid, vapour) = isotherm.check_both(p, deltas)?;
     (liquid.v < vapour.v).then_some(Saturation {
         t,
         p,
