@@ -145,7 +145,9 @@ impl<const N: usize> Terms<N> {
     /// the core waiting on each addition. Taken in chunks of [`CHUNK`] terms, one of each
     /// table in turn, each table's terms in the same order as before, the two chains run
     /// at once: at 373.15 K a saturation (region 1 and region 2 at p_s, `State::from_tx`)
-    /// takes 195 ns in place of 220, the warm two-phase (u,v) solve 410 ns in place of 475.
+    /// takes 195 ns in place of 220, and peer-bench's warm two-phase (u,v) row
+    /// (`uv/wet 373.15 K x=0.5`) 415 ns in place of 470, at 640 K (region 3's two phases,
+    /// `region3::points_beside`) 500 ns in place of 565.
     //
     // Out of line: inlined into a caller, LLVM's vectorizer pairs the accumulators to suit
     // the caller's arithmetic and shuffles them on every term.

@@ -108,7 +108,7 @@ impl Isotherm {
         let mut magnitude = [0.0; 12];
         // The terms come by I, so each a_I is one run of them: summed in registers, the
         // same additions in the same order as into the arrays, without a store and a load
-        // between one and the next (at 640 K a saturation takes 310 ns in place of 320).
+        // between one and the next (at 640 K a saturation, `State::from_tx`, takes 310 ns in place of 320).
         let mut k = 0;
         while k < PHI_DELTA_TERMS.len() {
             let i = PHI_DELTA_TERMS[k].0;
