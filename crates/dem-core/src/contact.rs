@@ -18,7 +18,7 @@
 //! opens, and, to second order in a step, what the stiffness's change with the chord
 //! does.
 
-use polyclip::{ConvexPolygon, CrossingHint, Vec2, contact_hinted};
+use polyclip::{Coherence, ConvexPolygon, Vec2, contact_coherent};
 use serde::{Deserialize, Serialize};
 
 use crate::state::{Body, Shape};
@@ -71,10 +71,11 @@ pub(crate) struct Pair {
     #[serde(skip)]
     pub(crate) travel_then_m: f64,
     /// The edges the overlap's boundary crossed at the last evaluation, where
-    /// [`contact_hinted`] looks first at the next: the overlap is the same bits with any
-    /// hint, so it changes no result and is not saved.
+    /// [`contact_coherent`] looks first at the next, and the margins by which their tests
+    /// passed: the overlap is the same bits with any hint, and with any certificate the
+    /// bodies' travel keeps (see [`evaluate`]), so it changes no result and is not saved.
     #[serde(skip)]
-    pub(crate) crossing: CrossingHint,
+    pub(crate) crossing: Coherence,
 }
 
 /// An edge of one polygon of a pair whose line has the other polygon strictly outside.
@@ -294,10 +295,18 @@ pub(crate) fn evaluate(pair: &mut Pair, bodies: [u32; 2], frame: &Frame<'_>) -> 
     let p = frame.pressure_pa;
     let spring_before = pair.spring_energy_j;
     let mut crossing = pair.crossing;
+    // The bodies' travel is the odometer: each body's bounds its shapes' vertices' motion.
+    // Its readings under-count the motion only by rounding: the positions' and angles'
+    // in each drift (a few 1e-18 m for coordinates of a few cm and angles of a few turns)
+    // and the travel's own sums (at most half an ulp of the sum a drift, and no more than
+    // the increment), against the 1e-8·D (some 2e-11 m for mm grains) and 1e-9 of the
+    // reading that `contact_coherent` allows: those run out only after some 1e7 drifts
+    // under one certificate, which lasts while the bodies travel less than a fraction of
+    // the smallest distance of a ring vertex from the other polygon's edges.
     let contact = if separated {
         None
     } else {
-        contact_hinted(pa, pb, offset, &mut crossing)
+        contact_coherent(pa, pb, offset, travel, &mut crossing)
     };
 
     // The previous evaluation's forces over the drift just taken, at its arms: charged

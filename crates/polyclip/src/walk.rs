@@ -47,6 +47,13 @@
 //! [`contact_hinted`], which leaves the centroid out); no clipping. Without one, the
 //! search adds about two rows of sides (one per vertex of the second polygon) in a
 //! contact, and its crossing tests reuse those sides.
+//!
+//! **Coherence.** From one call to the next the polygons barely move, and each test's side
+//! barely changes. [`contact_coherent`] keeps, with the hint, the least margin by which
+//! the last full check's sides passed ([`Coherence`]), and while the polygons' motion
+//! since (the caller's odometer) cannot have used that margin up, every test is certain
+//! to pass again and is not computed: the ring, the crossing points and the checks on
+//! the area and the chord are the same expressions, so the same bits.
 
 use crate::{
     Chord, ConvexPolygon, Overlap, Vec2,
@@ -68,6 +75,22 @@ pub const MARGIN: f64 = 1e-13;
 /// The rounding allowance of the clearance test in [`Frame::inside_beside`], in units of
 /// the tests' margin divided by the polygon's shortest edge (1.06 would do; see there).
 const CLEARANCE_SLACK: f64 = 4.0;
+
+/// How far a new side must be certain to stay beyond the tests' margin `tol`, in units of
+/// `tol`: the rounding of the new sides, and of the certificate's own test (see
+/// [`Coherence`]).
+const CERTAIN: f64 = 1.1;
+
+/// The rounding of the sides a [`Coherence`] was measured from, in units of their `tol`.
+const MEASURED: f64 = 0.05;
+
+/// How far a caller's odometer may under-count the vertices' motion, relative to its
+/// reading (see [`contact_coherent`]).
+const ODOMETER_RELATIVE: f64 = 1e-9;
+
+/// How far a caller's odometer may under-count the vertices' motion, in units of the
+/// polygons' size `D` (see [`contact_coherent`]).
+const ODOMETER_SLACK: f64 = 1e-8;
 
 /// Which edges of the two polygons the overlap's boundary crossed, from an earlier call:
 /// a hint that makes finding them cheap. Default = no hint.
@@ -123,6 +146,66 @@ impl CrossingHint {
 /// The first's entry edge, the second's entry edge, the first's exit edge, the second's
 /// exit edge.
 type Edges = [usize; 4];
+
+/// A [`CrossingHint`] with a certificate that its plain case's tests still pass, for
+/// [`contact_coherent`]. Default = no hint and no certificate.
+///
+/// Like the hint, it only saves work: [`contact_coherent`] returns [`contact_hinted`]'s
+/// bits with any coherence, as long as the odometer readings it was given keep their
+/// contract, so it need not be saved with a checkpoint.
+///
+/// **The certificate.** Each side the check asks for (the eight of the two crossings,
+/// and that of each ring vertex from each edge of the other polygon) is `σ = E × P`, with
+/// `E = e₁ − e₀` an edge of one polygon and `P = p − e₀`, `p` a vertex of the other. When
+/// every vertex of the edge's polygon moves by at most `δ₁` and every vertex of the other
+/// by at most `δ₂`, `δ₁ + δ₂ = δ`, `E` changes by at most `2δ₁` and `P` by at most `δ`, so
+/// the exact side by at most `δ·|E| + 2δ₁·|P| + 2δ₁·δ ≤ δ·(|E| + 2|P|) + 2δ²`, which is
+/// below `δ·S`, `S = 2(|E| + |P|)`, whenever `δ < |σ|/(|E| + 2|P|)` (then `δ < |E|/2`, as
+/// `|σ| ≤ |E|·|P|`); the test below asks for less than that. Each computed side is within
+/// `0.027·tol` of the exact polygons' (see [`MARGIN`]; `tol` taken at either call, as the
+/// coordinates' magnitude may change). So when
+/// `δ < (|σ| − 0.05·tol)/S − 1.1·tol'/S` for every side (`tol'` of the new call), every
+/// new side passes its test again. The certificate keeps the least of the first terms
+/// (`allowed_m`) and the largest `1.1/S` (`per_tol`): the test
+/// `allowed_m − δ > per_tol·tol'` implies all of them. The `0.07·tol'` to spare cover the
+/// test's own rounding (a few `ε` of `|σ|/S`, with `|σ| ≤ D²`, under `1e-2·tol/S`). The
+/// check is then skipped; the crossings' sides `r₀`, `r₁` are still computed (they place
+/// the crossing points) and so is the test on the edges' reach, which costs little.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Coherence {
+    /// The edges, as [`contact_hinted`] keeps them.
+    hint: CrossingHint,
+    /// How far the vertices may move (summed over the two polygons) before a side of the
+    /// last full check could fail, but for the new margin (m); `-∞` for no certificate.
+    allowed_m: f64,
+    /// How much less they may move per unit of the new call's margin `tol` (m/m²).
+    per_tol: f64,
+    /// The odometer reading at that check, less the odometer's absolute slack (m).
+    odometer_m: f64,
+}
+
+impl Default for Coherence {
+    #[inline]
+    fn default() -> Self {
+        Self {
+            hint: CrossingHint::default(),
+            allowed_m: f64::NEG_INFINITY,
+            per_tol: 0.0,
+            odometer_m: 0.0,
+        }
+    }
+}
+
+impl Coherence {
+    /// The hint alone, with no certificate.
+    #[inline]
+    fn uncertified(hint: CrossingHint) -> Self {
+        Self {
+            hint,
+            ..Self::default()
+        }
+    }
+}
 
 /// No edge (past every index).
 const NONE: usize = usize::MAX;
@@ -233,6 +316,82 @@ pub fn contact_hinted(
     hinted(first, second, shift, hint)
 }
 
+/// [`contact_hinted`], the same bits, with a certificate kept in `coherence` beside the
+/// hint: while the polygons have moved too little since the last full check for any of
+/// its tests to change, the check is skipped (see [`Coherence`]).
+///
+/// `odometer_m` is the sum of two running bounds, one for each polygon, on how far any of
+/// its vertices has moved (m; the polygons taken as the exact rigid motions of fixed
+/// shapes that [`MARGIN`] allows for): between two calls with the same `coherence`, no
+/// vertex of either may have moved by more than its polygon's share of the difference of
+/// the readings plus `1e-9` of the later reading plus `1e-8·D` (`D` the polygons' size,
+/// twice the sum of their radii). A caller that cannot bound the motion passes `f64::INFINITY`, and no
+/// certificate holds. `coherence` must come from calls with the same two polygons (moved).
+///
+/// # Examples
+///
+/// ```
+/// # fn main() -> Result<(), polyclip::PolygonError> {
+/// use polyclip::{contact_coherent, contact_hinted, Coherence, ConvexPolygon, CrossingHint, Vec2};
+///
+/// let square = ConvexPolygon::new(vec![
+///     Vec2::new(0.0, 0.0),
+///     Vec2::new(1.0, 0.0),
+///     Vec2::new(1.0, 1.0),
+///     Vec2::new(0.0, 1.0),
+/// ])?;
+/// let mut coherence = Coherence::default();
+/// let mut odometer = 0.0;
+/// for k in 0..4 {
+///     // The second square moves by 1e-3 a call, which the odometer counts.
+///     let shift = Vec2::new(0.75 + 1e-3 * f64::from(k), 0.5);
+///     odometer += 1e-3;
+///     let coherent = contact_coherent(&square, &square, shift, odometer, &mut coherence);
+///     let hinted = contact_hinted(&square, &square, shift, &mut CrossingHint::default());
+///     assert_eq!(coherent, hinted);
+/// }
+/// # Ok(())
+/// # }
+/// ```
+#[must_use]
+pub fn contact_coherent(
+    first: &ConvexPolygon,
+    second: &ConvexPolygon,
+    shift: Vec2,
+    odometer_m: f64,
+    coherence: &mut Coherence,
+) -> Option<Contact> {
+    let frame = Frame::new(first, second, shift);
+    if let Some(edges) = coherence.hint.edges() {
+        // A bound on the vertices' motion since the certificate was taken, with the
+        // odometer's slack (its absolute part is in the reading kept).
+        let moved = odometer_m * (1.0 + ODOMETER_RELATIVE) - coherence.odometer_m;
+        let result = if coherence.allowed_m - moved > coherence.per_tol * frame.tol {
+            // Every test of the check is certain to pass: the same answer without them.
+            frame.plain::<Contact, false>(edges)
+        } else {
+            let result = frame.plain::<Contact, true>(edges);
+            if result.is_ok() {
+                *coherence = frame.certify(edges, coherence.hint, odometer_m);
+            }
+            result
+        };
+        match result {
+            Ok(contact) => return Some(contact),
+            // As in `hinted`: no other edges pass either.
+            Err(Fail::Ring) => {
+                *coherence = Coherence::default();
+                return fallback(first, second, shift);
+            }
+            Err(Fail::Crossing) => {}
+        }
+    }
+    let mut hint = coherence.hint;
+    let contact = unhinted(first, second, shift, &mut hint);
+    *coherence = Coherence::uncertified(hint);
+    contact
+}
+
 /// [`overlap_hinted`], or [`contact_hinted`], as `O` says.
 #[inline(always)]
 fn hinted<O: Found>(
@@ -243,7 +402,7 @@ fn hinted<O: Found>(
 ) -> Option<O> {
     let frame = Frame::new(first, second, shift);
     if let Some(edges) = hint.edges() {
-        match frame.plain(edges) {
+        match frame.plain::<O, true>(edges) {
             Ok(contact) => return Some(contact),
             // Both hinted crossings pass: they are the only ones that can (see the module's
             // docs), so no other edges pass either and the search would find these again.
@@ -351,7 +510,7 @@ fn unhinted<O: Found>(
 ) -> Option<O> {
     let frame = Frame::new(first, second, shift);
     if let Some(edges) = frame.search() {
-        if let Ok(contact) = frame.plain(edges) {
+        if let Ok(contact) = frame.plain::<O, true>(edges) {
             *hint = CrossingHint::at(edges);
             return Some(contact);
         }
@@ -470,6 +629,73 @@ impl<'a> Frame<'a> {
         self.crossing_of(u0, u1, v0, v1, side(u0, u1, v0), side(u0, u1, v1), way)
     }
 
+    /// [`Frame::crossing`] for edges whose sides are certain to pass their tests (see
+    /// [`Coherence`]): only the reach is tested, and the point is placed as there.
+    #[inline(always)]
+    fn crossing_certain(&self, a: usize, b: usize) -> Option<Vec2> {
+        let (u0, u1) = (self.u(a), self.u(next(a, self.n())));
+        let (v0, v1) = (self.v(b), self.v(next(b, self.m())));
+        let (r0, r1) = (side(v0, v1, u0), side(v0, v1, u1));
+        self.placed(u0, u1, v0, r0, r1)
+    }
+
+    /// The crossing point on the first's edge from `u0` to `u1` of the second's edge from
+    /// `v0`, whose line has `u0` and `u1` at sides `r0` and `r1`, if the edges' starts are
+    /// within reach (in each coordinate). One expression for every path, so the same bits.
+    #[inline(always)]
+    fn placed(&self, u0: Vec2, u1: Vec2, v0: Vec2, r0: f64, r1: f64) -> Option<Vec2> {
+        let gap = v0 - u0;
+        (larger(gap.x.abs(), gap.y.abs()) <= self.reach).then(|| u0 + (u1 - u0) * (r0 / (r0 - r1)))
+    }
+
+    /// The certificate for the four `edges`, which have just passed [`Frame::plain`]'s
+    /// check, at the odometer's reading `odometer_m` (see [`Coherence`]): from every side
+    /// of the check, the crossings' eight and each ring vertex's from every edge of the
+    /// other polygon. Out of line: it is needed only when a certificate runs out.
+    #[inline(never)]
+    fn certify(&self, edges: Edges, hint: CrossingHint, odometer_m: f64) -> Coherence {
+        let [a_in, b_in, a_out, b_out] = edges;
+        let (n, m) = (self.n(), self.m());
+        let mut certificate = Coherence {
+            hint,
+            allowed_m: f64::INFINITY,
+            per_tol: 0.0,
+            odometer_m: odometer_m - ODOMETER_SLACK * self.reach,
+        };
+        let mut add = |start: Vec2, end: Vec2, p: Vec2| {
+            let (edge, arm) = (end - start, p - start);
+            let lever = 2.0 * (edge.length() + arm.length());
+            let allowed = (edge.cross(arm).abs() - MEASURED * self.tol) / lever;
+            certificate.allowed_m = smaller(certificate.allowed_m, allowed);
+            certificate.per_tol = larger(certificate.per_tol, CERTAIN / lever);
+        };
+        for (a, b) in [(a_in, b_in), (a_out, b_out)] {
+            let (u0, u1) = (self.u(a), self.u(next(a, n)));
+            let (v0, v1) = (self.v(b), self.v(next(b, m)));
+            add(u0, u1, v0);
+            add(u0, u1, v1);
+            add(v0, v1, u0);
+            add(v0, v1, u1);
+        }
+        // The ring's vertices: the second's `b_in + 1 ..= b_out`, the first's
+        // `a_out + 1 ..= a_in`, each inside every edge line of the other polygon.
+        let mut j = b_in;
+        while j != b_out {
+            j = next(j, m);
+            for k in 0..n {
+                add(self.u(k), self.u(next(k, n)), self.v(j));
+            }
+        }
+        let mut i = a_out;
+        while i != a_in {
+            i = next(i, n);
+            for k in 0..m {
+                add(self.v(k), self.v(next(k, m)), self.u(i));
+            }
+        }
+        certificate
+    }
+
     /// [`Frame::crossing`] of the edges from `u0` to `u1` and from `v0` to `v1`, given the
     /// sides `s0` and `s1` of `v0` and `v1` from the first's edge.
     ///
@@ -507,9 +733,10 @@ impl<'a> Frame<'a> {
             Way::Entry => r0 > t && r1 < -t,
             Way::Exit => r0 < -t && r1 > t,
         };
-        let gap = v0 - u0;
-        (second_sides && larger(gap.x.abs(), gap.y.abs()) <= self.reach)
-            .then(|| u0 + (u1 - u0) * (r0 / (r0 - r1)))
+        if !second_sides {
+            return None;
+        }
+        self.placed(u0, u1, v0, r0, r1)
     }
 
     /// Whether `p` lies inside every edge line of the first polygon (`second` false) or of
@@ -587,19 +814,26 @@ impl<'a> Frame<'a> {
     /// The overlap from the four `edges`, or why not: they are not the plain case's
     /// crossings, or they are but the overlap is not clearly the plain case (the caller
     /// then asks [`overlap_shifted`]).
+    ///
+    /// With `VERIFY` false the crossing and inside tests, certain to pass (see
+    /// [`Coherence`]), are not computed; everything else is, by the same expressions.
     #[inline(always)]
-    fn plain<O: Found>(&self, edges: Edges) -> Result<O, Fail> {
+    fn plain<O: Found, const VERIFY: bool>(&self, edges: Edges) -> Result<O, Fail> {
         let [a_in, b_in, a_out, b_out] = edges;
         let (n, m) = (self.n(), self.m());
         if a_in >= n || a_out >= n || b_in >= m || b_out >= m {
             return Err(Fail::Crossing);
         }
-        let entry = self
-            .crossing(a_in, b_in, Way::Entry)
-            .ok_or(Fail::Crossing)?;
-        let exit = self
-            .crossing(a_out, b_out, Way::Exit)
-            .ok_or(Fail::Crossing)?;
+        let (entry, exit) = if VERIFY {
+            (
+                self.crossing(a_in, b_in, Way::Entry),
+                self.crossing(a_out, b_out, Way::Exit),
+            )
+        } else {
+            (self.crossing_certain(a_in, b_in), self.crossing_certain(a_out, b_out))
+        };
+        let entry = entry.ok_or(Fail::Crossing)?;
+        let exit = exit.ok_or(Fail::Crossing)?;
 
         // The ring about the entry point, each vertex checked as it is added. Each loop
         // visits distinct vertices, so it ends within a lap. The crossing tests have
@@ -615,14 +849,16 @@ impl<'a> Frame<'a> {
             let w = self.v(j);
             let known_too = if j == b_out { a_out } else { NONE };
             let (start, end) = (self.u(a_in), self.u(next(a_in, n)));
-            if !self.inside_beside(false, w, a_in, known_too, a_in, start, end) {
+            if VERIFY && !self.inside_beside(false, w, a_in, known_too, a_in, start, end) {
                 return Err(Fail::Ring);
             }
             ring.add(w - entry);
             while j != b_out {
                 j = next(j, m);
                 let w = self.v(j);
-                let inside = if j == b_out {
+                let inside = if !VERIFY {
+                    true
+                } else if j == b_out {
                     let (start, end) = (self.u(a_out), self.u(next(a_out, n)));
                     self.inside_beside(false, w, NONE, a_out, a_out, start, end)
                 } else {
@@ -640,14 +876,16 @@ impl<'a> Frame<'a> {
             let w = self.u(i);
             let known_too = if i == a_in { b_in } else { NONE };
             let (start, end) = (self.v(b_out), self.v(next(b_out, m)));
-            if !self.inside_beside(true, w, b_out, known_too, b_out, start, end) {
+            if VERIFY && !self.inside_beside(true, w, b_out, known_too, b_out, start, end) {
                 return Err(Fail::Ring);
             }
             ring.add(w - entry);
             while i != a_in {
                 i = next(i, n);
                 let w = self.u(i);
-                let inside = if i == a_in {
+                let inside = if !VERIFY {
+                    true
+                } else if i == a_in {
                     let (start, end) = (self.v(b_in), self.v(next(b_in, m)));
                     self.inside_beside(true, w, NONE, b_in, b_in, start, end)
                 } else {
