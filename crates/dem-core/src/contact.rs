@@ -295,14 +295,9 @@ pub(crate) fn evaluate(pair: &mut Pair, bodies: [u32; 2], frame: &Frame<'_>) -> 
     let p = frame.pressure_pa;
     let spring_before = pair.spring_energy_j;
     let mut crossing = pair.crossing;
-    // The bodies' travel is the odometer: each body's bounds its shapes' vertices' motion.
-    // Its readings under-count the motion only by rounding: the positions' and angles'
-    // in each drift (a few 1e-18 m for coordinates of a few cm and angles of a few turns)
-    // and the travel's own sums (at most half an ulp of the sum a drift, and no more than
-    // the increment), against the 1e-8·D (some 2e-11 m for mm grains) and 1e-9 of the
-    // reading that `contact_coherent` allows: those run out only after some 1e7 drifts
-    // under one certificate, which lasts while the bodies travel less than a fraction of
-    // the smallest distance of a ring vertex from the other polygon's edges.
+    // The bodies' travel is the odometer: each body's bounds its shapes' vertices' motion,
+    // the drifts' rounding included (see `step::travelled`), and their sum rounds by at
+    // most the `2ε` of the reading that `contact_coherent` allows.
     let contact = if separated {
         None
     } else {

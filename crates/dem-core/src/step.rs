@@ -6,7 +6,7 @@ use polyclip::Vec2;
 use crate::chunks::{PARALLEL_MIN, map_chunks};
 use crate::contact::{self, Frame, Laws};
 use crate::stability::{Stability, contact_stability};
-use crate::state::{BodyForces, BodyKind, State};
+use crate::state::{Body, BodyForces, BodyKind, State};
 use crate::{DemError, Integrator, OMELYAN_LAMBDA, Params, broad};
 
 /// What drives the upper block during a step.
@@ -280,8 +280,6 @@ fn drift(params: &Params, state: &mut State, input: &StepInput, tau: f64) {
         for ((body, f), shape) in bodies {
             let dx = body.velocity * tau;
             let dtheta = body.angular_velocity * tau;
-            // A vertex at distance r from the centroid moves at most |dx| + r·|dθ|.
-            body.travel_m += dx.length() + shape.bound_m * dtheta.abs();
             gravity += body.mass_kg * g.dot(dx);
             damping += 0.5 * (f.damping.dot(dx) + f.damping_torque * dtheta);
             body.drift = (dx, dtheta);
@@ -289,6 +287,11 @@ fn drift(params: &Params, state: &mut State, input: &StepInput, tau: f64) {
             body.position = Vec2::new(x, body.position.y + dx.y);
             body.image += wraps;
             body.angle += dtheta;
+            // The shape turns about the body's reference point, its local origin: no
+            // vertex lies further from it than `arm`.
+            let arm = shape.bound_m + shape.centre.x.abs() + shape.centre.y.abs();
+            let step = dx.length() + arm * dtheta.abs();
+            body.travel_m = travelled(body, step, arm, period);
         }
         (gravity, damping)
     });
@@ -312,11 +315,42 @@ fn drift(params: &Params, state: &mut State, input: &StepInput, tau: f64) {
     ledger.drive_work_j -= 0.5 * constrained(force, input.upper.freedom()).dot(dx);
     let body = &mut state.bodies[upper];
     body.drift = (dx, 0.0);
-    body.travel_m += dx.length();
     let (x, wraps) = crate::state::wrap(body.position.x + dx.x, period);
     body.position = Vec2::new(x, body.position.y + dx.y);
     body.image += wraps;
+    body.travel_m = travelled(body, dx.length(), 0.0, period);
     state.time_drift_s = tau;
+}
+
+/// The rounding allowance of a body's travel, per drift, in units of the magnitudes it
+/// multiplies (see [`travelled`]).
+const TRAVEL_ROUNDING: f64 = 8.0 * f64::EPSILON;
+
+/// `body`'s travel after the drift just taken, whose computed bound on its vertices'
+/// motion is `step` (|dx| + arm·|dθ|; m), with `arm` the furthest any vertex of its shapes
+/// lies from its reference point and `period` the period (m).
+///
+/// **Why it is a bound, rounding included.** polyclip's coherence certificates take the
+/// travel for a bound without slack on how far the exact copies of the body's shapes (its
+/// local polygons moved exactly to the stored position and angle, which the world
+/// polygons lie within their drift of) have moved. A vertex at `r ≤ arm` from the
+/// reference point moves by at most |Δp| + r·|Δθ| (a chord is shorter than its arc), and
+/// the stored pose moves by the computed dx and dθ but for rounding (u = ε/2): y' by
+/// `u·|y'|`, the angle by `u·|θ'|` (a vertex by `arm·u·|θ'|`), the unwrapped x, with the
+/// wrap's division, floor, product and difference, by `u·(6L + 4|dx|)` (x and the
+/// wrapped x lie in `[0, L)`, the periods taken off are at most `|x + dx|/L + 1`); the
+/// pair's shift gives a wrap's periods back exactly, being at most two periods for any
+/// pair near enough to touch. `step` itself is within `4u·step` of its exact value (a
+/// root of a sum of squares, a product and a sum; `arm` rounded by `3u` of itself), and
+/// the sum into the travel rounds by `u` of the new travel. That is less than
+/// `u·(6L + |y'| + arm·|θ'| + 9·step + travel)`, which the allowance
+/// `8ε·(2L + |y'| + arm·|θ'| + travel + step)`, 16u of each term, more than covers (its
+/// own rounding included). It adds some 1e-17 m a drift: the travel only sizes
+/// certificates and the pairs' cached gaps, and changes no result.
+#[inline]
+fn travelled(body: &Body, step: f64, arm: f64, period: f64) -> f64 {
+    let magnitude = 2.0 * period + body.position.y.abs() + arm * body.angle.abs();
+    body.travel_m + step + TRAVEL_ROUNDING * (magnitude + body.travel_m + step)
 }
 
 /// The force evaluation after a drift: world polygons, a rebuild if due, every pair's

@@ -84,13 +84,11 @@ const CERTAIN: f64 = 1.1;
 /// The rounding of the sides a [`Coherence`] was measured from, in units of their `tol`.
 const MEASURED: f64 = 0.05;
 
-/// How far a caller's odometer may under-count the vertices' motion, relative to its
-/// reading (see [`contact_coherent`]).
-const ODOMETER_RELATIVE: f64 = 1e-9;
-
-/// How far a caller's odometer may under-count the vertices' motion, in units of the
-/// polygons' size `D` (see [`contact_coherent`]).
-const ODOMETER_SLACK: f64 = 1e-8;
+/// What the difference of two odometer readings is taken up by, relative to the later
+/// reading: the `2ε` by which a caller's reading may under-count (see
+/// [`contact_coherent`]) and the rounding of the product and the difference that take it
+/// (`u = ε/2` of each, with `u` of the reading to spare).
+const ODOMETER_ROUNDING: f64 = 4.0 * f64::EPSILON;
 
 /// Which edges of the two polygons the overlap's boundary crossed, from an earlier call:
 /// a hint that makes finding them cheap. Default = no hint.
@@ -180,7 +178,7 @@ pub struct Coherence {
     allowed_m: f64,
     /// How much less they may move per unit of the new call's margin `tol` (m/m²).
     per_tol: f64,
-    /// The odometer reading at that check, less the odometer's absolute slack (m).
+    /// The odometer reading at that check (m).
     odometer_m: f64,
 }
 
@@ -322,11 +320,12 @@ pub fn contact_hinted(
 ///
 /// `odometer_m` is the sum of two running bounds, one for each polygon, on how far any of
 /// its vertices has moved (m; the polygons taken as the exact rigid motions of fixed
-/// shapes that [`MARGIN`] allows for): between two calls with the same `coherence`, no
-/// vertex of either may have moved by more than its polygon's share of the difference of
-/// the readings plus `1e-9` of the later reading plus `1e-8·D` (`D` the polygons' size,
-/// twice the sum of their radii). A caller that cannot bound the motion passes `f64::INFINITY`, and no
-/// certificate holds. `coherence` must come from calls with the same two polygons (moved).
+/// shapes that [`MARGIN`] allows for), rounded: between two calls with the same
+/// `coherence`, the vertices of the first may have moved by at most `δ₁` and those of the
+/// second by at most `δ₂`, with `δ₁ + δ₂` at most the difference of the readings plus
+/// `2ε` of the later one (what rounding the sum of two exact bounds can lose). A
+/// caller that cannot bound the motion passes `f64::INFINITY`, and no certificate holds.
+/// `coherence` must come from calls with the same two polygons (moved).
 ///
 /// # Examples
 ///
@@ -363,9 +362,9 @@ pub fn contact_coherent(
 ) -> Option<Contact> {
     let frame = Frame::new(first, second, shift);
     if let Some(edges) = coherence.hint.edges() {
-        // A bound on the vertices' motion since the certificate was taken, with the
-        // odometer's slack (its absolute part is in the reading kept).
-        let moved = odometer_m * (1.0 + ODOMETER_RELATIVE) - coherence.odometer_m;
+        // A bound on the vertices' motion since the certificate was taken, the readings'
+        // rounding included.
+        let moved = odometer_m * (1.0 + ODOMETER_ROUNDING) - coherence.odometer_m;
         let result = if coherence.allowed_m - moved > coherence.per_tol * frame.tol {
             // Every test of the check is certain to pass: the same answer without them.
             frame.plain::<Contact, false>(edges)
@@ -660,7 +659,7 @@ impl<'a> Frame<'a> {
             hint,
             allowed_m: f64::INFINITY,
             per_tol: 0.0,
-            odometer_m: odometer_m - ODOMETER_SLACK * self.reach,
+            odometer_m,
         };
         let mut add = |start: Vec2, end: Vec2, p: Vec2| {
             let (edge, arm) = (end - start, p - start);
