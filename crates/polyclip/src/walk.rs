@@ -76,13 +76,20 @@ pub const MARGIN: f64 = 1e-13;
 /// the tests' margin divided by the polygon's shortest edge (1.06 would do; see there).
 const CLEARANCE_SLACK: f64 = 4.0;
 
-/// How far a new side must be certain to stay beyond the tests' margin `tol`, in units of
-/// `tol`: the rounding of the new sides, and of the certificate's own test (see
-/// [`Coherence`]).
+/// How far a point must be certain to stay from an edge line for its side to pass the
+/// tests' margin `tol`, in units of `tol` over the polygons' shortest edge: the rounding of
+/// the new sides, and of the certificate's own test (see [`Coherence`]).
 const CERTAIN: f64 = 1.1;
 
-/// The rounding of the sides a [`Coherence`] was measured from, in units of their `tol`.
-const MEASURED: f64 = 0.05;
+/// The rounding of the distances a [`Coherence`] was measured from, in units of their
+/// `tol` over the polygons' shortest edge (see [`Coherence`]).
+const MEASURED: f64 = 0.1;
+
+/// How far a point off a polygon may move, relative to the polygon's motion, per unit of
+/// its distance from a point of the polygon over the length of the polygon's edge (2,
+/// with 12 % for the rounding of the lengths and sides it is taken from; see
+/// [`Coherence`]).
+const LEVER: f64 = 2.25;
 
 /// What the difference of two odometer readings is taken up by, relative to the later
 /// reading: the `2ε` by which a caller's reading may under-count (see
@@ -152,23 +159,43 @@ type Edges = [usize; 4];
 /// bits with any coherence, as long as the odometer readings it was given keep their
 /// contract, so it need not be saved with a checkpoint.
 ///
-/// **The certificate.** Each side the check asks for (the eight of the two crossings,
-/// and that of each ring vertex from each edge of the other polygon) is `σ = E × P`, with
-/// `E = e₁ − e₀` an edge of one polygon and `P = p − e₀`, `p` a vertex of the other. When
-/// every vertex of the edge's polygon moves by at most `δ₁` and every vertex of the other
-/// by at most `δ₂`, `δ₁ + δ₂ = δ`, `E` changes by at most `2δ₁` and `P` by at most `δ`, so
-/// the exact side by at most `δ·|E| + 2δ₁·|P| + 2δ₁·δ ≤ δ·(|E| + 2|P|) + 2δ²`, which is
-/// below `δ·S`, `S = 2(|E| + |P|)`, whenever `δ < |σ|/(|E| + 2|P|)` (then `δ < |E|/2`, as
-/// `|σ| ≤ |E|·|P|`); the test below asks for less than that. Each computed side is within
-/// `0.027·tol` of the exact polygons' (see [`MARGIN`]; `tol` taken at either call, as the
-/// coordinates' magnitude may change). So when
-/// `δ < (|σ| − 0.05·tol)/S − 1.1·tol'/S` for every side (`tol'` of the new call), every
-/// new side passes its test again. The certificate keeps the least of the first terms
-/// (`allowed_m`) and the largest `1.1/S` (`per_tol`): the test
-/// `allowed_m − δ > per_tol·tol'` implies all of them. The `0.07·tol'` to spare cover the
-/// test's own rounding (a few `ε` of `|σ|/S`, with `|σ| ≤ D²`, under `1e-2·tol/S`). The
-/// check is then skipped; the crossings' sides `r₀`, `r₁` are still computed (they place
-/// the crossing points) and so is the test on the edges' reach, which costs little.
+/// **What moves a side.** The check's tests ask for sides beyond the margin: the eight of
+/// the two crossings, and that of each ring vertex from each edge line of the other
+/// polygon. Take the exact polygons (see [`MARGIN`]: each computed side is within
+/// `0.027·tol` of theirs, each vertex within `η < 0.007·tol/D`) and their motions between
+/// two calls, rigid motions `g₁`, `g₂` that move the vertices of each by at most `δ₁`,
+/// `δ₂`, `δ₁ + δ₂ ≤ δ` (the odometer's count). The signed distance of a point `q` of the
+/// second from an edge line `L` of the first is at the new call that of `g₁⁻¹g₂(q)` from
+/// `L` (`g₁` keeps signed distances), and `g₁⁻¹g₂(q)` lies within `|g₂(q) − q| +
+/// |g₁(q) − q|` of `q` (`g₁⁻¹` keeps distances, and `|g₁⁻¹(q) − q| = |g₁(q) − q|`). The
+/// first term is at most `δ₂`, `q` being a vertex. The second, the length of an affine
+/// map of `q`, is convex in `q`: at most `δ₁` wherever `q` lies in the first polygon, and
+/// elsewhere at most `δ₁ + ω·|q − x|` for a point `x` of it, `ω` the norm of `R − I` (`R`
+/// the turn of `g₁`; `R − I` is a turn times `ω`), which the ends of an edge `E` of the
+/// first bound by `ω·|E| ≤ 2δ₁`. So the distance moves by at most `λ·δ`, with
+/// `λ = 1 + 2|q − x|/|E|`, turns included: `λ = 1` for a ring vertex, which lies in the
+/// other polygon. The same holds with the polygons' roles swapped.
+///
+/// **The certificate.** For a crossing's side of `q` from edge `E`, `x` is the crossing
+/// point and `|q − x|` the part `|σ|/(|σ| + |σ'|)` of the other edge `E'` (`σ'` the side
+/// of its other end); the computed values bound the exact ones to within a few percent
+/// (each side being beyond `tol`, each edge is longer than `0.97·tol/D`, some 70 times
+/// `2η`), which `λ = 1 + LEVER·|E'|·|σ|/((|σ| + |σ'|)·|E|)` more than covers. A ring vertex
+/// `p` next to a crossing, within `|p − c|` of the end `c` of the crossing edge it is
+/// nearer, is further than `γ_c − drift − |p − c|` from every edge line not through `c`
+/// (see [`Frame::inside_beside`]); the other edge at `c` gives its own distance `σ/|E|`.
+/// Where that is the least so far, and for the other ring vertices, every edge gives its
+/// distance. A computed distance `d` is within `0.05·tol/e_min` of the exact one
+/// (`e_min` the shorter of the two polygons' shortest edges; lengths are within `2η` and
+/// `3ε` of exact, and `ε·D < 0.0023·tol/e_min` as `D > e_min`). A new side passes its test
+/// when the exact one is beyond `1.03·tol'` (`tol'` the new call's margin), so when its
+/// distance is beyond `1.03·tol'/e_min`. Every test of the check therefore passes again
+/// when `δ < min(d/λ) − MEASURED·tol/e_min − CERTAIN·tol'/e_min`: the certificate keeps the
+/// first two terms (`allowed_m`) and `CERTAIN/e_min` (`per_tol`), the `0.05·tol/e_min`
+/// and `0.07·tol'/e_min` to spare covering the rounding of the certificate's own sums (a
+/// few `ε·D`) and of the test. The check is then skipped; the crossings' sides `r₀`, `r₁`
+/// are still computed (they place the crossing points) and so is the test on the edges'
+/// reach, which costs little.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Coherence {
     /// The edges, as [`contact_hinted`] keeps them.
@@ -648,51 +675,94 @@ impl<'a> Frame<'a> {
     }
 
     /// The certificate for the four `edges`, which have just passed [`Frame::plain`]'s
-    /// check, at the odometer's reading `odometer_m` (see [`Coherence`]): from every side
-    /// of the check, the crossings' eight and each ring vertex's from every edge of the
-    /// other polygon. Out of line: it is needed only when a certificate runs out.
+    /// check, at the odometer's reading `odometer_m` (see [`Coherence`]): the least of
+    /// the crossings' eight distances, each over its `λ`, and of the ring vertices'
+    /// distances from the other polygon's edge lines. Out of line: it is needed only when
+    /// a certificate runs out.
     #[inline(never)]
     fn certify(&self, edges: Edges, hint: CrossingHint, odometer_m: f64) -> Coherence {
         let [a_in, b_in, a_out, b_out] = edges;
         let (n, m) = (self.n(), self.m());
-        let mut certificate = Coherence {
-            hint,
-            allowed_m: f64::INFINITY,
-            per_tol: 0.0,
-            odometer_m,
-        };
-        let mut add = |start: Vec2, end: Vec2, p: Vec2| {
-            let (edge, arm) = (end - start, p - start);
-            let lever = 2.0 * (edge.length() + arm.length());
-            let allowed = (edge.cross(arm).abs() - MEASURED * self.tol) / lever;
-            certificate.allowed_m = smaller(certificate.allowed_m, allowed);
-            certificate.per_tol = larger(certificate.per_tol, CERTAIN / lever);
-        };
+        let mut least = f64::INFINITY;
         for (a, b) in [(a_in, b_in), (a_out, b_out)] {
             let (u0, u1) = (self.u(a), self.u(next(a, n)));
             let (v0, v1) = (self.v(b), self.v(next(b, m)));
-            add(u0, u1, v0);
-            add(u0, u1, v1);
-            add(v0, v1, u0);
-            add(v0, v1, u1);
+            least = smaller(least, crossing_margin(u0, u1, v0, v1));
         }
-        // The ring's vertices: the second's `b_in + 1 ..= b_out`, the first's
-        // `a_out + 1 ..= a_in`, each inside every edge line of the other polygon.
+        // The ring's vertices: the second's `b_in + 1 ..= b_out`, inside the first, the
+        // first of them next to the entry's edge and the others next to the exit's or to
+        // no crossing; then the first's `a_out + 1 ..= a_in`, inside the second.
         let mut j = b_in;
         while j != b_out {
             j = next(j, m);
-            for k in 0..n {
-                add(self.u(k), self.u(next(k, n)), self.v(j));
-            }
+            let beside = if j == next(b_in, m) {
+                a_in
+            } else if j == b_out {
+                a_out
+            } else {
+                NONE
+            };
+            least = self.inside_margin(false, self.v(j), beside, least);
         }
         let mut i = a_out;
         while i != a_in {
             i = next(i, n);
-            for k in 0..m {
-                add(self.v(k), self.v(next(k, m)), self.u(i));
+            let beside = if i == next(a_out, n) {
+                b_out
+            } else if i == a_in {
+                b_in
+            } else {
+                NONE
+            };
+            least = self.inside_margin(true, self.u(i), beside, least);
+        }
+        let unit = 1.0 / smaller(self.first.shortest_edge(), self.second.shortest_edge());
+        Coherence {
+            hint,
+            allowed_m: least - MEASURED * self.tol * unit,
+            per_tol: CERTAIN * unit,
+            odometer_m,
+        }
+    }
+
+    /// The smaller of `least` and a lower bound on the distance of `p`, a ring vertex,
+    /// from the edge lines of the first polygon (`second` false) or of the second (see
+    /// [`Coherence`]): from the clearance of the nearer end of edge `beside` (the crossing
+    /// edge `p` is next to; `NONE` for none) and the other edge there, or, where that is
+    /// below `least` or there is no such edge, from every edge line.
+    fn inside_margin(&self, second: bool, p: Vec2, beside: usize, least: f64) -> f64 {
+        let (polygon, vertices, shift) = if second {
+            (self.second, self.vs, self.offset)
+        } else {
+            (self.first, self.us, -self.origin)
+        };
+        let count = vertices.len();
+        let vertex = |k: usize| vertices[k] + shift;
+        if beside < count {
+            let (start, end) = (vertex(beside), vertex(next(beside, count)));
+            let (to_start, to_end) = ((p - start).length_squared(), (p - end).length_squared());
+            // The nearer end, and the other edge at it, from `e0` to `e1`.
+            let (corner, squared, e0, e1) = if to_start <= to_end {
+                let before = if beside == 0 { count - 1 } else { beside - 1 };
+                (beside, to_start, vertex(before), start)
+            } else {
+                let after = next(beside, count);
+                (after, to_end, end, vertex(next(after, count)))
+            };
+            let far = polygon.clearance(corner) - polygon.drift() - squared.sqrt();
+            let bound = smaller(far, side(e0, e1, p) / (e1 - e0).length());
+            if bound >= least {
+                return least;
             }
         }
-        certificate
+        let mut start = vertex(count - 1);
+        let mut bound = least;
+        for k in 0..count {
+            let end = vertex(k);
+            bound = smaller(bound, side(start, end, p) / (end - start).length());
+            start = end;
+        }
+        bound
     }
 
     /// [`Frame::crossing`] of the edges from `u0` to `u1` and from `v0` to `v1`, given the
@@ -986,6 +1056,26 @@ impl<'a> Frame<'a> {
         }
         None
     }
+}
+
+/// The least of the distances of the crossing edges' ends from the other's line, each
+/// over its `λ` (see [`Coherence`]), for the first's edge from `u0` to `u1` and the
+/// second's from `v0` to `v1`, which cross properly. For the side `σ` of an end from the
+/// edge `E`, with `σ'` that of the other end and `E'` their edge, the distance `|σ|/|E|`
+/// over `λ = 1 + LEVER·|E'|·|σ|/((|σ| + |σ'|)·|E|)` is
+/// `|σ|·(|σ| + |σ'|)/(|E|·(|σ| + |σ'|) + LEVER·|E'|·|σ|)`.
+#[inline]
+fn crossing_margin(u0: Vec2, u1: Vec2, v0: Vec2, v1: Vec2) -> f64 {
+    let (s0, s1) = (side(u0, u1, v0).abs(), side(u0, u1, v1).abs());
+    let (r0, r1) = (side(v0, v1, u0).abs(), side(v0, v1, u1).abs());
+    let (first, second) = ((u1 - u0).length(), (v1 - v0).length());
+    let (s, r) = (s0 + s1, r0 + r1);
+    let (ks, kr) = (first * s, second * r);
+    let (ls, lr) = (LEVER * second, LEVER * first);
+    smaller(
+        smaller(s0 * s / (ks + ls * s0), s1 * s / (ks + ls * s1)),
+        smaller(r0 * r / (kr + lr * r0), r1 * r / (kr + lr * r1)),
+    )
 }
 
 /// [`Frame::inside`] for the polygon with `vertices`, moved by `shift`, and the margin
