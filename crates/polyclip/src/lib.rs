@@ -40,4 +40,6 @@ pub use error::PolygonError;
 pub use overlap::{Chord, Containment, Overlap, intersection, overlap, overlap_shifted};
 pub use polygon::{Aabb, ConvexPolygon, MAX_VERTICES, Tolerances};
 pub use vec2::Vec2;
-pub use walk::{Coherence, Contact, CrossingHint, contact_coherent, contact_hinted, overlap_hinted};
+pub use walk::{
+    Coherence, Contact, CrossingHint, contact_coherent, contact_hinted, overlap_hinted,
+};

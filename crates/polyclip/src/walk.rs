@@ -181,11 +181,11 @@ type Edges = [usize; 4];
 /// of its other end); the computed values bound the exact ones to within a few percent
 /// (each side being beyond `tol`, each edge is longer than `0.97·tol/D`, some 70 times
 /// `2η`), which `λ = 1 + LEVER·|E'|·|σ|/((|σ| + |σ'|)·|E|)` more than covers. A ring vertex
-/// `p` next to a crossing, within `|p − c|` of the end `c` of the crossing edge it is
-/// nearer, is further than `γ_c − drift − |p − c|` from every edge line not through `c`
-/// (see [`Frame::inside_beside`]); the other edge at `c` gives its own distance `σ/|E|`.
-/// Where that is the least so far, and for the other ring vertices, every edge gives its
-/// distance. A computed distance `d` is within `0.05·tol/e_min` of the exact one
+/// `p` that the check finds inside from the corner `c` (see [`Frame::inside_beside`]) is
+/// further than `γ_c − drift − |p − c|` from every edge line not through `c`, and the
+/// other edge at `c` gives its own distance `σ/|E|` (a crossing edge's is a crossing's
+/// side); where the check tests every edge line, each gives its distance. The certificate
+/// is kept as the check goes, from the sides it has computed. A computed distance `d` is within `0.05·tol/e_min` of the exact one
 /// (`e_min` the shorter of the two polygons' shortest edges; lengths are within `2η` and
 /// `3ε` of exact, and `ε·D < 0.0023·tol/e_min` as `D > e_min`). A new side passes its test
 /// when the exact one is beyond `1.03·tol'` (`tol'` the new call's margin), so when its
@@ -394,11 +394,12 @@ pub fn contact_coherent(
         let moved = odometer_m * (1.0 + ODOMETER_ROUNDING) - coherence.odometer_m;
         let result = if coherence.allowed_m - moved > coherence.per_tol * frame.tol {
             // Every test of the check is certain to pass: the same answer without them.
-            frame.plain::<Contact, false>(edges)
+            frame.plain::<Contact, false, _>(edges, &mut ())
         } else {
-            let result = frame.plain::<Contact, true>(edges);
+            let mut least = Least(f64::INFINITY);
+            let result = frame.plain::<Contact, true, _>(edges, &mut least);
             if result.is_ok() {
-                *coherence = frame.certify(edges, coherence.hint, odometer_m);
+                *coherence = frame.certificate(least.0, coherence.hint, odometer_m);
             }
             result
         };
@@ -428,7 +429,7 @@ fn hinted<O: Found>(
 ) -> Option<O> {
     let frame = Frame::new(first, second, shift);
     if let Some(edges) = hint.edges() {
-        match frame.plain::<O, true>(edges) {
+        match frame.plain::<O, true, _>(edges, &mut ()) {
             Ok(contact) => return Some(contact),
             // Both hinted crossings pass: they are the only ones that can (see the module's
             // docs), so no other edges pass either and the search would find these again.
@@ -440,6 +441,76 @@ fn hinted<O: Found>(
         }
     }
     unhinted(first, second, shift, hint)
+}
+
+/// What the full check keeps of the sides it has passed: nothing (`()`), or the least
+/// distance a certificate is made of ([`Least`]; see [`Coherence`]). It is given the
+/// check's own values after its tests on them, so it changes none of its answers.
+trait Tally {
+    /// A crossing that passed, of the first's edge from `u0` to `u1` with the second's
+    /// from `v0` to `v1`, with the sides `[s0, s1, r0, r1]` of `v0` and `v1` from the
+    /// first's edge and of `u0` and `u1` from the second's.
+    fn crossing(&mut self, u0: Vec2, u1: Vec2, v0: Vec2, v1: Vec2, sides: [f64; 4]);
+
+    /// A ring vertex found inside the other polygon from a corner of it: further than
+    /// `far` from every edge line not through the corner, and at side `σ` from the other
+    /// edge there, from `e0` to `e1`, given as `(σ, e0, e1)` unless it is a crossing
+    /// edge.
+    fn corner(&mut self, far: f64, adjacent: Option<(f64, Vec2, Vec2)>);
+
+    /// A ring vertex `p` found inside the polygon of `vertices`, moved by `shift`, from
+    /// every edge line.
+    fn every(&mut self, vertices: &[Vec2], shift: Vec2, p: Vec2);
+}
+
+impl Tally for () {
+    #[inline(always)]
+    fn crossing(&mut self, _: Vec2, _: Vec2, _: Vec2, _: Vec2, _: [f64; 4]) {}
+
+    #[inline(always)]
+    fn corner(&mut self, _: f64, _: Option<(f64, Vec2, Vec2)>) {}
+
+    #[inline(always)]
+    fn every(&mut self, _: &[Vec2], _: Vec2, _: Vec2) {}
+}
+
+/// The least distance over `λ` of the sides a full check passed (see [`Coherence`]).
+struct Least(f64);
+
+impl Tally for Least {
+    #[inline(always)]
+    fn crossing(&mut self, u0: Vec2, u1: Vec2, v0: Vec2, v1: Vec2, sides: [f64; 4]) {
+        self.0 = smaller(self.0, crossing_margin(u0, u1, v0, v1, sides));
+    }
+
+    #[inline(always)]
+    fn corner(&mut self, far: f64, adjacent: Option<(f64, Vec2, Vec2)>) {
+        let bound = match adjacent {
+            Some((sigma, e0, e1)) => smaller(far, sigma / (e1 - e0).length()),
+            None => far,
+        };
+        self.0 = smaller(self.0, bound);
+    }
+
+    #[inline(always)]
+    fn every(&mut self, vertices: &[Vec2], shift: Vec2, p: Vec2) {
+        self.0 = smaller(self.0, least_distance(vertices, shift, p));
+    }
+}
+
+/// The least distance of `p`, inside the polygon of `vertices` moved by `shift`, from its
+/// edge lines, each side over its edge's length. Out of line: only a ring vertex that is
+/// not next to a crossing, or not near an end of the crossed edge, needs it.
+#[inline(never)]
+fn least_distance(vertices: &[Vec2], shift: Vec2, p: Vec2) -> f64 {
+    let mut start = vertices[vertices.len() - 1] + shift;
+    let mut least = f64::INFINITY;
+    for &end in vertices {
+        let end = end + shift;
+        least = smaller(least, side(start, end, p) / (end - start).length());
+        start = end;
+    }
+    least
 }
 
 /// What the hinted overlap returns, built from the plain case's ring or taken from
@@ -536,7 +607,7 @@ fn unhinted<O: Found>(
 ) -> Option<O> {
     let frame = Frame::new(first, second, shift);
     if let Some(edges) = frame.search() {
-        if let Ok(contact) = frame.plain::<O, true>(edges) {
+        if let Ok(contact) = frame.plain::<O, true, _>(edges, &mut ()) {
             *hint = CrossingHint::at(edges);
             return Some(contact);
         }
@@ -647,12 +718,14 @@ impl<'a> Frame<'a> {
     }
 
     /// The crossing point of the first's edge `a` with the second's edge `b`, if they cross
-    /// properly the `way` given, beyond the margins.
+    /// properly the `way` given, beyond the margins; `tally` is given the sides of one
+    /// that does.
     #[inline(always)]
-    fn crossing(&self, a: usize, b: usize, way: Way) -> Option<Vec2> {
+    fn crossing<T: Tally>(&self, a: usize, b: usize, way: Way, tally: &mut T) -> Option<Vec2> {
         let (u0, u1) = (self.u(a), self.u(next(a, self.n())));
         let (v0, v1) = (self.v(b), self.v(next(b, self.m())));
-        self.crossing_of(u0, u1, v0, v1, side(u0, u1, v0), side(u0, u1, v1), way)
+        let (s0, s1) = (side(u0, u1, v0), side(u0, u1, v1));
+        self.crossing_of(u0, u1, v0, v1, s0, s1, way, tally)
     }
 
     /// [`Frame::crossing`] for edges whose sides are certain to pass their tests (see
@@ -674,48 +747,11 @@ impl<'a> Frame<'a> {
         (larger(gap.x.abs(), gap.y.abs()) <= self.reach).then(|| u0 + (u1 - u0) * (r0 / (r0 - r1)))
     }
 
-    /// The certificate for the four `edges`, which have just passed [`Frame::plain`]'s
-    /// check, at the odometer's reading `odometer_m` (see [`Coherence`]): the least of
-    /// the crossings' eight distances, each over its `λ`, and of the ring vertices'
-    /// distances from the other polygon's edge lines. Out of line: it is needed only when
-    /// a certificate runs out.
-    #[inline(never)]
-    fn certify(&self, edges: Edges, hint: CrossingHint, odometer_m: f64) -> Coherence {
-        let [a_in, b_in, a_out, b_out] = edges;
-        let (n, m) = (self.n(), self.m());
-        let mut least = f64::INFINITY;
-        for (a, b) in [(a_in, b_in), (a_out, b_out)] {
-            let (u0, u1) = (self.u(a), self.u(next(a, n)));
-            let (v0, v1) = (self.v(b), self.v(next(b, m)));
-            least = smaller(least, crossing_margin(u0, u1, v0, v1));
-        }
-        // The ring's vertices: the second's `b_in + 1 ..= b_out`, inside the first, the
-        // first of them next to the entry's edge and the others next to the exit's or to
-        // no crossing; then the first's `a_out + 1 ..= a_in`, inside the second.
-        let mut j = b_in;
-        while j != b_out {
-            j = next(j, m);
-            let beside = if j == next(b_in, m) {
-                a_in
-            } else if j == b_out {
-                a_out
-            } else {
-                NONE
-            };
-            least = self.inside_margin(false, self.v(j), beside, least);
-        }
-        let mut i = a_out;
-        while i != a_in {
-            i = next(i, n);
-            let beside = if i == next(a_out, n) {
-                b_out
-            } else if i == a_in {
-                b_in
-            } else {
-                NONE
-            };
-            least = self.inside_margin(true, self.u(i), beside, least);
-        }
+    /// The certificate from the least distance over `λ` of the sides of a full check that
+    /// has just passed, `least`, at the odometer's reading `odometer_m` (see
+    /// [`Coherence`]).
+    #[inline]
+    fn certificate(&self, least: f64, hint: CrossingHint, odometer_m: f64) -> Coherence {
         let unit = 1.0 / smaller(self.first.shortest_edge(), self.second.shortest_edge());
         Coherence {
             hint,
@@ -723,46 +759,6 @@ impl<'a> Frame<'a> {
             per_tol: CERTAIN * unit,
             odometer_m,
         }
-    }
-
-    /// The smaller of `least` and a lower bound on the distance of `p`, a ring vertex,
-    /// from the edge lines of the first polygon (`second` false) or of the second (see
-    /// [`Coherence`]): from the clearance of the nearer end of edge `beside` (the crossing
-    /// edge `p` is next to; `NONE` for none) and the other edge there, or, where that is
-    /// below `least` or there is no such edge, from every edge line.
-    fn inside_margin(&self, second: bool, p: Vec2, beside: usize, least: f64) -> f64 {
-        let (polygon, vertices, shift) = if second {
-            (self.second, self.vs, self.offset)
-        } else {
-            (self.first, self.us, -self.origin)
-        };
-        let count = vertices.len();
-        let vertex = |k: usize| vertices[k] + shift;
-        if beside < count {
-            let (start, end) = (vertex(beside), vertex(next(beside, count)));
-            let (to_start, to_end) = ((p - start).length_squared(), (p - end).length_squared());
-            // The nearer end, and the other edge at it, from `e0` to `e1`.
-            let (corner, squared, e0, e1) = if to_start <= to_end {
-                let before = if beside == 0 { count - 1 } else { beside - 1 };
-                (beside, to_start, vertex(before), start)
-            } else {
-                let after = next(beside, count);
-                (after, to_end, end, vertex(next(after, count)))
-            };
-            let far = polygon.clearance(corner) - polygon.drift() - squared.sqrt();
-            let bound = smaller(far, side(e0, e1, p) / (e1 - e0).length());
-            if bound >= least {
-                return least;
-            }
-        }
-        let mut start = vertex(count - 1);
-        let mut bound = least;
-        for k in 0..count {
-            let end = vertex(k);
-            bound = smaller(bound, side(start, end, p) / (end - start).length());
-            start = end;
-        }
-        bound
     }
 
     /// [`Frame::crossing`] of the edges from `u0` to `u1` and from `v0` to `v1`, given the
@@ -779,7 +775,7 @@ impl<'a> Frame<'a> {
     /// tests above are on the sides alone.
     #[inline]
     #[allow(clippy::too_many_arguments)]
-    fn crossing_of(
+    fn crossing_of<T: Tally>(
         &self,
         u0: Vec2,
         u1: Vec2,
@@ -788,6 +784,7 @@ impl<'a> Frame<'a> {
         s0: f64,
         s1: f64,
         way: Way,
+        tally: &mut T,
     ) -> Option<Vec2> {
         let t = self.tol;
         let first_sides = match way {
@@ -805,6 +802,7 @@ impl<'a> Frame<'a> {
         if !second_sides {
             return None;
         }
+        tally.crossing(u0, u1, v0, v1, [s0, s1, r0, r1]);
         self.placed(u0, u1, v0, r0, r1)
     }
 
@@ -850,7 +848,7 @@ impl<'a> Frame<'a> {
     /// full test runs.
     #[inline(always)]
     #[allow(clippy::too_many_arguments)]
-    fn inside_beside(
+    fn inside_beside<T: Tally>(
         &self,
         second: bool,
         p: Vec2,
@@ -859,6 +857,7 @@ impl<'a> Frame<'a> {
         edge: usize,
         start: Vec2,
         end: Vec2,
+        tally: &mut T,
     ) -> bool {
         let (polygon, vertices, shift) = if second {
             (self.second, self.vs, self.offset)
@@ -869,15 +868,57 @@ impl<'a> Frame<'a> {
             / polygon.shortest_edge();
         let count = vertices.len();
         let other = if known == edge { known_too } else { known };
-        if (p - start).length() < polygon.clearance(edge) * (1.0 - 1e-9) - slack {
+        // Of every edge line not through the corner, `p` is further than the corner's
+        // clearance less its drift and `p`'s distance (see `Coherence`).
+        let far =
+            |corner: usize, distance: f64| polygon.clearance(corner) - polygon.drift() - distance;
+        let to_start = (p - start).length();
+        if to_start < polygon.clearance(edge) * (1.0 - 1e-9) - slack {
             let before = if edge == 0 { count - 1 } else { edge - 1 };
-            return before == other || side(vertices[before] + shift, start, p) > self.tol;
+            if before == other {
+                tally.corner(far(edge, to_start), None);
+                return true;
+            }
+            let e0 = vertices[before] + shift;
+            let sigma = side(e0, start, p);
+            tally.corner(far(edge, to_start), Some((sigma, e0, start)));
+            return sigma > self.tol;
         }
         let after = next(edge, count);
-        if (p - end).length() < polygon.clearance(after) * (1.0 - 1e-9) - slack {
-            return after == other || side(end, vertices[next(after, count)] + shift, p) > self.tol;
+        let to_end = (p - end).length();
+        if to_end < polygon.clearance(after) * (1.0 - 1e-9) - slack {
+            if after == other {
+                tally.corner(far(after, to_end), None);
+                return true;
+            }
+            let e1 = vertices[next(after, count)] + shift;
+            let sigma = side(end, e1, p);
+            tally.corner(far(after, to_end), Some((sigma, end, e1)));
+            return sigma > self.tol;
         }
-        self.inside(second, p, known, known_too)
+        self.inside_tallied(second, p, known, known_too, tally)
+    }
+
+    /// [`Frame::inside`], and when it passes, `tally` given `p`'s distances from every edge.
+    #[inline(always)]
+    fn inside_tallied<T: Tally>(
+        &self,
+        second: bool,
+        p: Vec2,
+        known: usize,
+        known_too: usize,
+        tally: &mut T,
+    ) -> bool {
+        let inside = self.inside(second, p, known, known_too);
+        if inside {
+            let (vertices, shift) = if second {
+                (self.vs, self.offset)
+            } else {
+                (self.us, -self.origin)
+            };
+            tally.every(vertices, shift, p);
+        }
+        inside
     }
 
     /// The overlap from the four `edges`, or why not: they are not the plain case's
@@ -886,8 +927,13 @@ impl<'a> Frame<'a> {
     ///
     /// With `VERIFY` false the crossing and inside tests, certain to pass (see
     /// [`Coherence`]), are not computed; everything else is, by the same expressions.
+    /// With `VERIFY` true, `tally` is given the sides the tests passed.
     #[inline(always)]
-    fn plain<O: Found, const VERIFY: bool>(&self, edges: Edges) -> Result<O, Fail> {
+    fn plain<O: Found, const VERIFY: bool, T: Tally>(
+        &self,
+        edges: Edges,
+        tally: &mut T,
+    ) -> Result<O, Fail> {
         let [a_in, b_in, a_out, b_out] = edges;
         let (n, m) = (self.n(), self.m());
         if a_in >= n || a_out >= n || b_in >= m || b_out >= m {
@@ -895,11 +941,14 @@ impl<'a> Frame<'a> {
         }
         let (entry, exit) = if VERIFY {
             (
-                self.crossing(a_in, b_in, Way::Entry),
-                self.crossing(a_out, b_out, Way::Exit),
+                self.crossing(a_in, b_in, Way::Entry, tally),
+                self.crossing(a_out, b_out, Way::Exit, tally),
             )
         } else {
-            (self.crossing_certain(a_in, b_in), self.crossing_certain(a_out, b_out))
+            (
+                self.crossing_certain(a_in, b_in),
+                self.crossing_certain(a_out, b_out),
+            )
         };
         let entry = entry.ok_or(Fail::Crossing)?;
         let exit = exit.ok_or(Fail::Crossing)?;
@@ -918,7 +967,7 @@ impl<'a> Frame<'a> {
             let w = self.v(j);
             let known_too = if j == b_out { a_out } else { NONE };
             let (start, end) = (self.u(a_in), self.u(next(a_in, n)));
-            if VERIFY && !self.inside_beside(false, w, a_in, known_too, a_in, start, end) {
+            if VERIFY && !self.inside_beside(false, w, a_in, known_too, a_in, start, end, tally) {
                 return Err(Fail::Ring);
             }
             ring.add(w - entry);
@@ -929,9 +978,9 @@ impl<'a> Frame<'a> {
                     true
                 } else if j == b_out {
                     let (start, end) = (self.u(a_out), self.u(next(a_out, n)));
-                    self.inside_beside(false, w, NONE, a_out, a_out, start, end)
+                    self.inside_beside(false, w, NONE, a_out, a_out, start, end, tally)
                 } else {
-                    self.inside(false, w, NONE, NONE)
+                    self.inside_tallied(false, w, NONE, NONE, tally)
                 };
                 if !inside {
                     return Err(Fail::Ring);
@@ -945,7 +994,7 @@ impl<'a> Frame<'a> {
             let w = self.u(i);
             let known_too = if i == a_in { b_in } else { NONE };
             let (start, end) = (self.v(b_out), self.v(next(b_out, m)));
-            if VERIFY && !self.inside_beside(true, w, b_out, known_too, b_out, start, end) {
+            if VERIFY && !self.inside_beside(true, w, b_out, known_too, b_out, start, end, tally) {
                 return Err(Fail::Ring);
             }
             ring.add(w - entry);
@@ -956,9 +1005,9 @@ impl<'a> Frame<'a> {
                     true
                 } else if i == a_in {
                     let (start, end) = (self.v(b_in), self.v(next(b_in, m)));
-                    self.inside_beside(true, w, NONE, b_in, b_in, start, end)
+                    self.inside_beside(true, w, NONE, b_in, b_in, start, end, tally)
                 } else {
-                    self.inside(true, w, NONE, NONE)
+                    self.inside_tallied(true, w, NONE, NONE, tally)
                 };
                 if !inside {
                     return Err(Fail::Ring);
@@ -1027,7 +1076,7 @@ impl<'a> Frame<'a> {
                 if before < -t && here > t {
                     if entry[0] == NONE
                         && self
-                            .crossing_of(start, end, v0, v1, before, here, Way::Entry)
+                            .crossing_of(start, end, v0, v1, before, here, Way::Entry, &mut ())
                             .is_some()
                     {
                         entry = [a, if j == 0 { m - 1 } else { j - 1 }];
@@ -1039,7 +1088,7 @@ impl<'a> Frame<'a> {
                     && here < -t
                     && exit[0] == NONE
                     && self
-                        .crossing_of(start, end, v0, v1, before, here, Way::Exit)
+                        .crossing_of(start, end, v0, v1, before, here, Way::Exit, &mut ())
                         .is_some()
                 {
                     exit = [a, if j == 0 { m - 1 } else { j - 1 }];
@@ -1060,14 +1109,14 @@ impl<'a> Frame<'a> {
 
 /// The least of the distances of the crossing edges' ends from the other's line, each
 /// over its `λ` (see [`Coherence`]), for the first's edge from `u0` to `u1` and the
-/// second's from `v0` to `v1`, which cross properly. For the side `σ` of an end from the
-/// edge `E`, with `σ'` that of the other end and `E'` their edge, the distance `|σ|/|E|`
-/// over `λ = 1 + LEVER·|E'|·|σ|/((|σ| + |σ'|)·|E|)` is
+/// second's from `v0` to `v1`, which cross properly, with the sides `[s0, s1, r0, r1]`
+/// of `v0` and `v1` from the first's and of `u0` and `u1` from the second's. For the side
+/// `σ` of an end from the edge `E`, with `σ'` that of the other end and `E'` their edge,
+/// the distance `|σ|/|E|` over `λ = 1 + LEVER·|E'|·|σ|/((|σ| + |σ'|)·|E|)` is
 /// `|σ|·(|σ| + |σ'|)/(|E|·(|σ| + |σ'|) + LEVER·|E'|·|σ|)`.
 #[inline]
-fn crossing_margin(u0: Vec2, u1: Vec2, v0: Vec2, v1: Vec2) -> f64 {
-    let (s0, s1) = (side(u0, u1, v0).abs(), side(u0, u1, v1).abs());
-    let (r0, r1) = (side(v0, v1, u0).abs(), side(v0, v1, u1).abs());
+fn crossing_margin(u0: Vec2, u1: Vec2, v0: Vec2, v1: Vec2, sides: [f64; 4]) -> f64 {
+    let [s0, s1, r0, r1] = sides.map(f64::abs);
     let (first, second) = ((u1 - u0).length(), (v1 - v0).length());
     let (s, r) = (s0 + s1, r0 + r1);
     let (ks, kr) = (first * s, second * r);
