@@ -150,6 +150,10 @@ pub struct State {
     /// The shapes in world coordinates (derived; rebuilt after a restore).
     #[serde(skip)]
     pub(crate) world: Vec<ConvexPolygon>,
+    /// For each body, what its travel needs to bound its drifts' rounding (derived, taken
+    /// with the travel when the state is built or restored).
+    #[serde(skip)]
+    pub(crate) odometry: Vec<Odometry>,
     /// The largest bounding radius of a shape (m).
     pub(crate) max_bound_m: f64,
     /// Contacts and their summed overlap area at the last evaluation.
@@ -341,6 +345,7 @@ impl State {
             time_s: 0.0,
             steps: 0,
             world: Vec::new(),
+            odometry: Vec::new(),
             time_drift_s: 0.0,
             max_bound_m,
             touching: 0,
@@ -385,6 +390,9 @@ impl State {
         if self.world.len() != self.shapes.len() {
             self.world = self.shapes.iter().map(|s| s.local.clone()).collect();
         }
+        if self.odometry.len() != self.bodies.len() {
+            self.odometry = self.odometry();
+        }
         let (shapes, bodies) = (&self.shapes, &self.bodies);
         crate::chunks::map_chunks(&mut self.world, |first, chunk| {
             for (shape, world) in shapes[first..].iter().zip(chunk) {
@@ -402,6 +410,30 @@ impl State {
                 }
             }
         });
+    }
+
+    /// Each body's [`Odometry`] now.
+    fn odometry(&self) -> Vec<Odometry> {
+        let n_grains = self.grain_count();
+        self.bodies
+            .iter()
+            .enumerate()
+            .map(|(i, body)| {
+                // Grain `i` is shape `i`, turning about the origin of its local polygon.
+                let arm_m = if i < n_grains {
+                    let vertices = self.shapes[i].local.vertices();
+                    vertices.iter().map(|v| v.length()).fold(0.0, f64::max)
+                } else {
+                    0.0
+                };
+                let magnitude =
+                    2.0 * self.period_m + body.position.y.abs() + arm_m * body.angle.abs();
+                Odometry {
+                    arm_m,
+                    rounding_m: crate::step::TRAVEL_ROUNDING * magnitude,
+                }
+            })
+            .collect()
     }
 
     /// Each pair's bodies (see `pair_bodies`).
@@ -651,6 +683,18 @@ pub struct ContactView {
     /// The tangential force on the second body along the normal turned a quarter
     /// counter-clockwise (N).
     pub tangential_force_n: f64,
+}
+
+/// What a body's travel needs, besides the travel itself, to bound the rounding of its
+/// drifts since the state was built or restored (see `step::travelled`).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub(crate) struct Odometry {
+    /// The furthest any vertex of the body's shapes lies from its reference point, the
+    /// centre of its turns (m; 0 for the blocks, which do not turn): a turn by `dθ` moves
+    /// no vertex by more than `arm·|dθ|`.
+    pub(crate) arm_m: f64,
+    /// `8ε·(2L + |y| + arm·|θ|)` at that time, `L` the period (m).
+    pub(crate) rounding_m: f64,
 }
 
 impl Shape {

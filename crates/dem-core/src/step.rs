@@ -6,7 +6,7 @@ use polyclip::Vec2;
 use crate::chunks::{PARALLEL_MIN, map_chunks};
 use crate::contact::{self, Frame, Laws};
 use crate::stability::{Stability, contact_stability};
-use crate::state::{Body, BodyForces, BodyKind, State};
+use crate::state::{BodyForces, BodyKind, Odometry, State};
 use crate::{DemError, Integrator, OMELYAN_LAMBDA, Params, broad};
 
 /// What drives the upper block during a step.
@@ -272,12 +272,14 @@ fn drift(params: &Params, state: &mut State, input: &StepInput, tau: f64) {
     let period = state.period_m;
     let n_grains = state.grain_count();
     // The grains, in parallel, each chunk summing its gravity and damping work in order.
-    let (forces, shapes) = (&state.forces, &state.shapes);
+    let (forces, odometry) = (&state.forces, &state.odometry);
     let partial = map_chunks(&mut state.bodies[..n_grains], |first, chunk| {
         let (mut gravity, mut damping) = (0.0, 0.0);
-        // Grain `i` is shape `i`.
-        let bodies = chunk.iter_mut().zip(&forces[first..]).zip(&shapes[first..]);
-        for ((body, f), shape) in bodies {
+        let bodies = chunk
+            .iter_mut()
+            .zip(&forces[first..])
+            .zip(&odometry[first..]);
+        for ((body, f), odometry) in bodies {
             let dx = body.velocity * tau;
             let dtheta = body.angular_velocity * tau;
             gravity += body.mass_kg * g.dot(dx);
@@ -287,11 +289,8 @@ fn drift(params: &Params, state: &mut State, input: &StepInput, tau: f64) {
             body.position = Vec2::new(x, body.position.y + dx.y);
             body.image += wraps;
             body.angle += dtheta;
-            // The shape turns about the body's reference point, its local origin: no
-            // vertex lies further from it than `arm`.
-            let arm = shape.bound_m + shape.centre.x.abs() + shape.centre.y.abs();
-            let step = dx.length() + arm * dtheta.abs();
-            body.travel_m = travelled(body, step, arm, period);
+            let step = dx.length() + odometry.arm_m * dtheta.abs();
+            body.travel_m = travelled(body.travel_m, step, odometry);
         }
         (gravity, damping)
     });
@@ -318,17 +317,16 @@ fn drift(params: &Params, state: &mut State, input: &StepInput, tau: f64) {
     let (x, wraps) = crate::state::wrap(body.position.x + dx.x, period);
     body.position = Vec2::new(x, body.position.y + dx.y);
     body.image += wraps;
-    body.travel_m = travelled(body, dx.length(), 0.0, period);
+    body.travel_m = travelled(body.travel_m, dx.length(), &state.odometry[upper]);
     state.time_drift_s = tau;
 }
 
 /// The rounding allowance of a body's travel, per drift, in units of the magnitudes it
 /// multiplies (see [`travelled`]).
-const TRAVEL_ROUNDING: f64 = 8.0 * f64::EPSILON;
+pub(crate) const TRAVEL_ROUNDING: f64 = 8.0 * f64::EPSILON;
 
-/// `body`'s travel after the drift just taken, whose computed bound on its vertices'
-/// motion is `step` (|dx| + arm·|dθ|; m), with `arm` the furthest any vertex of its shapes
-/// lies from its reference point and `period` the period (m).
+/// A body's travel after the drift just taken: `travel` before it, `step` the drift's
+/// computed bound on its vertices' motion (|dx| + arm·|dθ|; m), `odometry` the body's.
 ///
 /// **Why it is a bound, rounding included.** polyclip's coherence certificates take the
 /// travel for a bound without slack on how far the exact copies of the body's shapes (its
@@ -341,16 +339,19 @@ const TRAVEL_ROUNDING: f64 = 8.0 * f64::EPSILON;
 /// wrapped x lie in `[0, L)`, the periods taken off are at most `|x + dx|/L + 1`); the
 /// pair's shift gives a wrap's periods back exactly, being at most two periods for any
 /// pair near enough to touch. `step` itself is within `4u·step` of its exact value (a
-/// root of a sum of squares, a product and a sum; `arm` rounded by `3u` of itself), and
-/// the sum into the travel rounds by `u` of the new travel. That is less than
-/// `u·(6L + |y'| + arm·|θ'| + 9·step + travel)`, which the allowance
-/// `8ε·(2L + |y'| + arm·|θ'| + travel + step)`, 16u of each term, more than covers (its
-/// own rounding included). It adds some 1e-17 m a drift: the travel only sizes
-/// certificates and the pairs' cached gaps, and changes no result.
+/// root of a sum of squares, a product and a sum; `arm` rounded by `2u` of itself), and
+/// the sum into the travel rounds by `u` of the new travel. Since the state was built or
+/// restored, `|y'|` and `arm·|θ'|` have grown by no more than the travel (each drift adds
+/// at least |dy| and arm·|dθ| to it), so that is less than `u·(6L + |y₀| + arm·|θ₀| +
+/// 11·step + 3·travel)`, `y₀` and `θ₀` the pose then. The allowance
+/// `8ε·(2L + |y₀| + arm·|θ₀| + travel + step)`, 16u of each term, more than covers it
+/// (its own rounding included), and its first part is the odometry's `rounding_m`: four
+/// operations a drift. It adds some 1e-17 m a drift: the travel only sizes certificates
+/// and the pairs' cached gaps, and changes no result.
 #[inline]
-fn travelled(body: &Body, step: f64, arm: f64, period: f64) -> f64 {
-    let magnitude = 2.0 * period + body.position.y.abs() + arm * body.angle.abs();
-    body.travel_m + step + TRAVEL_ROUNDING * (magnitude + body.travel_m + step)
+fn travelled(travel: f64, step: f64, odometry: &Odometry) -> f64 {
+    let moved = travel + step;
+    moved + TRAVEL_ROUNDING * moved + odometry.rounding_m
 }
 
 /// The force evaluation after a drift: world polygons, a rebuild if due, every pair's
