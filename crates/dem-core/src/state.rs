@@ -150,8 +150,9 @@ pub struct State {
     /// The shapes in world coordinates (derived; rebuilt after a restore).
     #[serde(skip)]
     pub(crate) world: Vec<ConvexPolygon>,
-    /// For each body, what its travel needs to bound its drifts' rounding (derived, taken
-    /// with the travel when the state is built or restored).
+    /// For each body, what its travel needs to bound its drifts' rounding (derived: taken
+    /// at the first drift, while the travel is still zero, after the state is built or
+    /// restored).
     #[serde(skip)]
     pub(crate) odometry: Vec<Odometry>,
     /// The largest bounding radius of a shape (m).
@@ -390,9 +391,6 @@ impl State {
         if self.world.len() != self.shapes.len() {
             self.world = self.shapes.iter().map(|s| s.local.clone()).collect();
         }
-        if self.odometry.len() != self.bodies.len() {
-            self.odometry = self.odometry();
-        }
         let (shapes, bodies) = (&self.shapes, &self.bodies);
         crate::chunks::map_chunks(&mut self.world, |first, chunk| {
             for (shape, world) in shapes[first..].iter().zip(chunk) {
@@ -413,7 +411,7 @@ impl State {
     }
 
     /// Each body's [`Odometry`] now.
-    fn odometry(&self) -> Vec<Odometry> {
+    pub(crate) fn odometry_now(&self) -> Vec<Odometry> {
         let n_grains = self.grain_count();
         self.bodies
             .iter()

@@ -271,6 +271,11 @@ fn drift(params: &Params, state: &mut State, input: &StepInput, tau: f64) {
     let p = input.excess_pressure_pa;
     let period = state.period_m;
     let n_grains = state.grain_count();
+    // Neither the travel nor the odometry is saved: the travel starts at zero, and the
+    // odometry is taken at the first drift, from the pose the travel starts at.
+    if state.odometry.len() != state.bodies.len() {
+        state.odometry = state.odometry_now();
+    }
     // The grains, in parallel, each chunk summing its gravity and damping work in order.
     let (forces, odometry) = (&state.forces, &state.odometry);
     let partial = map_chunks(&mut state.bodies[..n_grains], |first, chunk| {
@@ -538,4 +543,94 @@ pub(crate) fn evaluate_at_rest(params: &Params, state: &mut State) -> Result<(),
     state.ledger.kinetic_start_j = state.kinetic_energy();
     state.ledger.spring_energy_start_j = state.ledger.spring_energy_j;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use polyclip::{ConvexPolygon, Vec2};
+
+    use super::{StepInput, UpperDrive, drift};
+    use crate::{Params, Setup, State};
+
+    /// A square of side `d` with its lower-left corner at (x, y).
+    fn square(x: f64, y: f64, d: f64) -> ConvexPolygon {
+        let corners = [(0.0, 0.0), (d, 0.0), (d, d), (0.0, d)];
+        ConvexPolygon::new(corners.map(|(a, b)| Vec2::new(x + a, y + b)).to_vec())
+            .expect("a square is convex")
+    }
+
+    /// Every vertex of every world polygon, its x unwrapped.
+    fn vertices(state: &State) -> Vec<Vec2> {
+        let period = state.period_m;
+        let mut out = Vec::new();
+        for (shape, world) in state.shapes.iter().zip(&state.world) {
+            let image = state.bodies[shape.body as usize].image as f64;
+            out.extend(
+                world
+                    .vertices()
+                    .iter()
+                    .map(|&v| v + Vec2::new(image * period, 0.0)),
+            );
+        }
+        out
+    }
+
+    #[test]
+    fn the_travel_bounds_every_vertex_motion() {
+        let (d, n) = (1e-3, 8);
+        let period = n as f64 * d;
+        let row = |y: f64| (0..n).map(|i| square(i as f64 * d, y, d)).collect();
+        let setup = Setup {
+            period_m: period,
+            grains: vec![
+                square(0.5 * d, 3.0 * d, 0.8 * d),
+                square(5.0 * d, 5.0 * d, 0.6 * d),
+            ],
+            lower_face: row(0.0),
+            lower_back_y_m: 0.0,
+            upper_face: row(9.0 * d),
+            upper_back_y_m: 10.0 * d,
+            upper_mass_kg: 1.0,
+        };
+        let params = Params {
+            gravity_m_s2: 0.0,
+            ..Params::default()
+        };
+        let mut state = State::new(&params, setup).expect("setup");
+        // The grains translate and spin across the seam, the upper block translates.
+        for (i, (velocity, spin)) in [(Vec2::new(5.0, 0.5), 4e3), (Vec2::new(-4.0, -0.3), -7e3)]
+            .into_iter()
+            .enumerate()
+        {
+            state.bodies[i].velocity = velocity;
+            state.bodies[i].angular_velocity = spin;
+        }
+        let upper = state.upper_index();
+        state.bodies[upper].velocity = Vec2::new(5.0, 0.1);
+        let input = StepInput {
+            excess_pressure_pa: 0.0,
+            upper: UpperDrive::Driven {
+                velocity_m_s: Vec2::new(5.0, 0.1),
+            },
+        };
+        let start = vertices(&state);
+        let travel: Vec<f64> = state.bodies.iter().map(|b| b.travel_m).collect();
+        for _ in 0..2000 {
+            drift(&params, &mut state, &input, 1e-6);
+            state.refresh_world();
+            let owners = state
+                .shapes
+                .iter()
+                .flat_map(|s| std::iter::repeat_n(s.body as usize, s.local.vertex_count()));
+            for ((now, then), body) in vertices(&state).iter().zip(&start).zip(owners) {
+                let since = state.bodies[body].travel_m - travel[body];
+                // The world polygons' own rounding, far below a step's motion.
+                assert!((*now - *then).length() <= since + 1e-15, "body {body}");
+            }
+        }
+        assert!(
+            [0, 1, upper].iter().all(|&i| state.bodies[i].image != 0),
+            "the grains and the block crossed the seam"
+        );
+    }
 }

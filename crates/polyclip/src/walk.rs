@@ -185,17 +185,19 @@ type Edges = [usize; 4];
 /// further than `γ_c − drift − |p − c|` from every edge line not through `c`, and the
 /// other edge at `c` gives its own distance `σ/|E|` (a crossing edge's is a crossing's
 /// side); where the check tests every edge line, each gives its distance. The certificate
-/// is kept as the check goes, from the sides it has computed. A computed distance `d` is within `0.05·tol/e_min` of the exact one
-/// (`e_min` the shorter of the two polygons' shortest edges; lengths are within `2η` and
-/// `3ε` of exact, and `ε·D < 0.0023·tol/e_min` as `D > e_min`). A new side passes its test
-/// when the exact one is beyond `1.03·tol'` (`tol'` the new call's margin), so when its
-/// distance is beyond `1.03·tol'/e_min`. Every test of the check therefore passes again
-/// when `δ < min(d/λ) − MEASURED·tol/e_min − CERTAIN·tol'/e_min`: the certificate keeps the
+/// is kept as the check goes, from the sides it has computed. A computed distance `d` is
+/// within `0.05·tol/e_min` of the exact one (`e_min` the shorter of the two polygons'
+/// shortest edges; lengths are within `2η` and `3ε` of exact, and `ε·D < 0.0023·tol/e_min`
+/// as `D > e_min`). A new side passes its test when the exact one is beyond `1.03·tol'`
+/// (`tol'` the new call's margin), so when its distance is beyond `1.03·tol'/e_min`.
+/// Every test of the check therefore passes again when
+/// `δ < min(d/λ) − MEASURED·tol/e_min − CERTAIN·tol'/e_min`: the certificate keeps the
 /// first two terms (`allowed_m`) and `CERTAIN/e_min` (`per_tol`), the `0.05·tol/e_min`
 /// and `0.07·tol'/e_min` to spare covering the rounding of the certificate's own sums (a
-/// few `ε·D`) and of the test. The check is then skipped; the crossings' sides `r₀`, `r₁`
-/// are still computed (they place the crossing points) and so is the test on the edges'
-/// reach, which costs little.
+/// few `ε·D`) and of the test (`δ` taken as the difference of the readings plus
+/// `ODOMETER_ROUNDING` of the later one). The check is then skipped; the crossings' sides
+/// `r₀`, `r₁` are still computed (they place the crossing points) and so is the test on
+/// the edges' reach, which costs little.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Coherence {
     /// The edges, as [`contact_hinted`] keeps them.
