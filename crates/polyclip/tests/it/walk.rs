@@ -1,9 +1,12 @@
 //! The hinted overlap (`overlap_hinted`) against its reference, `overlap_shifted`, on
 //! random pairs (including slivers, nearly contained pairs and large shifts) and on a
-//! sample of pairs recorded from a simulation; and its result's independence of the hint,
-//! bit for bit.
+//! sample of pairs recorded from a simulation; its result's independence of the hint, and
+//! the coherent contact's of its certificates, bit for bit.
 
-use polyclip::{ConvexPolygon, CrossingHint, Overlap, Vec2, overlap_hinted, overlap_shifted};
+use polyclip::{
+    Coherence, Contact, ConvexPolygon, CrossingHint, Overlap, Vec2, contact_coherent,
+    contact_hinted, overlap_hinted, overlap_shifted,
+};
 use proptest::prelude::*;
 
 use crate::properties::{grain, pair, sliver};
@@ -118,6 +121,68 @@ fn hint_after(
     hint
 }
 
+/// The bits of every field of a contact.
+fn contact_bits(c: Option<Contact>) -> Option<[u64; 6]> {
+    c.map(|c| {
+        [
+            c.area,
+            c.normal.x,
+            c.normal.y,
+            c.chord_length,
+            c.chord_midpoint.x,
+            c.chord_midpoint.y,
+        ]
+        .map(f64::to_bits)
+    })
+}
+
+/// `p` at pose `k` of a path: turned by `k·turn` about its centroid, then moved by `k·by`.
+fn posed(p: &ConvexPolygon, k: f64, by: Vec2, turn: f64) -> ConvexPolygon {
+    p.rotated(k * turn, p.centroid()).translated(by * k)
+}
+
+/// A bound on how far the exact polygon moved from `from` to `to`: the furthest a vertex
+/// moved, with far more than the rounding of both to spare.
+fn moved(from: &ConvexPolygon, to: &ConvexPolygon) -> f64 {
+    let furthest = from
+        .vertices()
+        .iter()
+        .zip(to.vertices())
+        .map(|(&p, &q)| (q - p).length())
+        .fold(0.0, f64::max);
+    furthest * (1.0 + 1e-9) + 1e-12 * from.perimeter()
+}
+
+/// Along a path of `calls` small rigid motions of both polygons, each by `step` of their
+/// size a call (turning by as much at their radius), `contact_coherent` with an odometer
+/// that adds up each call's motion gives `contact_hinted`'s bits, whether its
+/// certificates hold (tiny steps) or run out (larger ones).
+fn coherent_along(
+    a: &ConvexPolygon,
+    b: &ConvexPolygon,
+    direction: Vec2,
+    turn: f64,
+    step: f64,
+    calls: usize,
+) -> Result<(), TestCaseError> {
+    let size = a.perimeter().max(b.perimeter());
+    let (by, turn) = (direction * (step * size), turn * step);
+    let mut coherence = Coherence::default();
+    let mut odometer = 0.0;
+    let (mut then_a, mut then_b) = (a.clone(), b.clone());
+    for k in 0..calls {
+        let k = k as f64;
+        // The first moves the other way, turning half as fast the other way.
+        let (now_a, now_b) = (posed(a, k, -by * 0.5, -0.5 * turn), posed(b, k, by, turn));
+        odometer += moved(&then_a, &now_a) + moved(&then_b, &now_b);
+        let coherent = contact_coherent(&now_a, &now_b, Vec2::ZERO, odometer, &mut coherence);
+        let hinted = contact_hinted(&now_a, &now_b, Vec2::ZERO, &mut CrossingHint::default());
+        prop_assert_eq!(contact_bits(coherent), contact_bits(hinted), "call {}", k);
+        (then_a, then_b) = (now_a, now_b);
+    }
+    Ok(())
+}
+
 /// A grain nearly inside another: the second shrunk to 0.3–0.999 of the first's size
 /// about a point near the first's centroid, so that it pokes out a little or not at all.
 fn nested() -> impl Strategy<Value = (ConvexPolygon, ConvexPolygon)> {
@@ -207,6 +272,15 @@ proptest! {
         hint_free(&a, &b, Vec2::ZERO, stale)?;
         hint_free(&a, &b, Vec2::ZERO, hint_after(&b, &a, Vec2::ZERO, Vec2::ZERO, 0.0))?;
         hint_free(&a, &b, Vec2::ZERO, hint_after(&a, &b, Vec2::ZERO, Vec2::ZERO, 3.0))?;
+    }
+
+    #[test]
+    fn the_coherent_contact_does_not_depend_on_its_certificates(
+        (a, b) in prop_oneof![pair(), sliver(), nested(), parallel()],
+        (angle, turn, step) in (0.0f64..std::f64::consts::TAU, -1.0f64..1.0, -13.0f64..-3.0),
+    ) {
+        let (sin, cos) = angle.sin_cos();
+        coherent_along(&a, &b, Vec2::new(cos, sin), turn, 10f64.powf(step), 40)?;
     }
 }
 
