@@ -245,8 +245,8 @@
 //! Per call, from the side-by-side benchmark `crates/peer-bench/benches/if97.rs`:
 //! criterion medians taken on 2026-12-13 on a 2-core Xeon shared with other work, so good
 //! to about ±20 % (the warm 640 K mixtures the least of four medians, taken later beside a
-//! study loading both cores; region-3 (p,T), the wet (h,s), (p,x), (T,x) and (u,v) medians
-//! of three on 2026-12-14 on the idle machine). The states are a liquid at 3 MPa and 300 K, a vapour at
+//! study loading both cores; the region-3 and two-phase columns one run on 2026-12-14 on
+//! the idle machine). The states are a liquid at 3 MPa and 300 K, a vapour at
 //! 0.1 MPa and 500 K, R7-97 Table 33's 650 K and 500 kg/m³, 20 MPa and 1500 K, and mixtures
 //! of quality 0.5 at 373.15 K and 640 K; (p,T) on Tables 5, 15, 33 and 42. Cold is the pair's
 //! constructor on the state's values; warm is [`State::from_pair_warm`] (for (u,v)
@@ -257,29 +257,31 @@
 //!
 //! | pair, cold / warm | region 1 | region 2 | region 3 | region 5 | two-phase, 373.15 K; 640 K |
 //! | --- | --- | --- | --- | --- | --- |
-//! | (p,T), seven properties (no start needed) | 73 ns–83 ns | 98 ns–114 ns | 187 ns–208 ns | 37 ns | — |
-//! | (u,v) | 530 ns / 214 ns | 488 ns / 250 ns | 899 ns / 186 ns | 1.57 µs / 146 ns | 4.21 µs / 478 ns; 4.25 µs / 0.56 µs |
-//! | (T,v) | 427 ns / 226 ns | 688 ns / 274 ns | 179 ns / 108 ns | 271 ns / 166 ns | 193 ns / 328 ns; 326 ns / 253 ns |
-//! | (p,h) | 279 ns / 228 ns | 385 ns / 254 ns | 862 ns / 305 ns | 270 ns / 167 ns | 361 ns / 290 ns; 719 ns / 350 ns |
-//! | (p,s) | 288 ns / 238 ns | 390 ns / 260 ns | 1.12 µs / 207 ns | 300 ns / 172 ns | 390 ns / 290 ns; 675 ns / 350 ns |
-//! | (p,u) | 291 ns / 245 ns | 442 ns / 273 ns | 1.88 µs / 211 ns | 333 ns / 169 ns | 410 ns / 295 ns; 495 ns / 387 ns |
-//! | (p,v) | 698 ns / 226 ns | 624 ns / 301 ns | 440 ns / 208 ns | 342 ns / 162 ns | 1.54 µs / 289 ns; 950 ns / 364 ns |
-//! | (h,s) | 382 ns / 235 ns | 493 ns / 279 ns | 393 ns / 218 ns | 433 ns / 174 ns | 3.53 µs / 297 ns; 3.83 µs / 388 ns |
-//! | (p,x); (T,x) | — | — | — | — | 275 ns / 296 ns, 418 ns / 344 ns; 209 ns / 215 ns, 306 ns / 243 ns |
-//! | (T,h) | 1.60 µs / 334 ns (620 K, 20 MPa) | 1.29 µs / 266 ns | 2.23 µs / 234 ns | 401 ns / 171 ns | 501 ns / 331 ns; 1.50 µs / 290 ns |
-//! | (T,s) | 785 ns / 232 ns (300 K, 3 MPa) | 1.13 µs / 288 ns | 2.00 µs / 206 ns | 398 ns / 165 ns | 512 ns / 214 ns; 1.49 µs / 256 ns |
-//! | (T,u) | 934 ns / 232 ns (300 K, 3 MPa) | 1.36 µs / 280 ns | 1.83 µs / 212 ns | 402 ns / 172 ns | 506 ns / 229 ns; 1.51 µs / 252 ns |
+//! | (p,T), seven properties (no start needed) | 73 ns–83 ns | 98 ns–114 ns | 192 ns–204 ns | 37 ns | — |
+//! | (u,v) | 530 ns / 214 ns | 488 ns / 250 ns | 856 ns / 180 ns | 1.57 µs / 146 ns | 4.22 µs / 431 ns; 4.36 µs / 531 ns |
+//! | (T,v) | 427 ns / 226 ns | 688 ns / 274 ns | 175 ns / 115 ns | 271 ns / 166 ns | 257 ns / 210 ns; 466 ns / 268 ns |
+//! | (p,h) | 279 ns / 228 ns | 385 ns / 254 ns | 730 ns / 212 ns | 270 ns / 167 ns | 336 ns / 282 ns; 577 ns / 378 ns |
+//! | (p,s) | 288 ns / 238 ns | 390 ns / 260 ns | 643 ns / 302 ns | 300 ns / 172 ns | 377 ns / 295 ns; 699 ns / 374 ns |
+//! | (p,u) | 291 ns / 245 ns | 442 ns / 273 ns | 1.01 µs / 298 ns | 333 ns / 169 ns | 333 ns / 298 ns; 453 ns / 340 ns |
+//! | (p,v) | 698 ns / 226 ns | 624 ns / 301 ns | 440 ns / 212 ns | 342 ns / 162 ns | 1.35 µs / 288 ns; 916 ns / 371 ns |
+//! | (h,s) | 382 ns / 235 ns | 493 ns / 279 ns | 393 ns / 213 ns | 433 ns / 174 ns | 3.55 µs / 276 ns; 4.27 µs / 385 ns |
+//! | (p,x); (T,x) | — | — | — | — | 282 ns / 280 ns, 461 ns / 316 ns; 198 ns / 223 ns, 310 ns / 306 ns |
+//! | (T,h) | 1.60 µs / 334 ns (620 K, 20 MPa) | 1.29 µs / 266 ns | 3.04 µs / 290 ns | 401 ns / 171 ns | 475 ns / 300 ns; 1.28 µs / 234 ns |
+//! | (T,s) | 785 ns / 232 ns (300 K, 3 MPa) | 1.13 µs / 288 ns | 2.95 µs / 238 ns | 398 ns / 165 ns | 485 ns / 201 ns; 1.30 µs / 223 ns |
+//! | (T,u) | 934 ns / 232 ns (300 K, 3 MPa) | 1.36 µs / 280 ns | 1.59 µs / 219 ns | 402 ns / 172 ns | 493 ns / 200 ns; 1.55 µs / 223 ns |
 //!
 //! A warm call costs one to three evaluations of one basic equation in a single phase, and
 //! one saturation in a mixture at a given p or T. Above 623.15 K every two-phase state
 //! costs a solve of Eq. 28 for both saturated densities (Newton on Eq. 28's pressure along
 //! the isotherm, then each phase evaluated once): cold from the auxiliary densities, in
 //! three steps a phase; warm from the densities the warm mixture keeps, moved along the
-//! saturation line, in one. So the 640 K mixtures take 0.24–0.39 µs warm. The warm (h,s)
+//! saturation line, in one. So the 640 K mixtures take 0.22–0.39 µs warm. The warm (h,s)
 //! in a mixture searches T along the saturation line from a second-order step, which
 //! lands within Newton's tolerance: one saturation evaluation. The warm (u,v) flash in a
-//! mixture is a solve in T along the isochore, a saturation per step (0.48 µs at
-//! 373.15 K; 0.56 µs at 640 K, its density solves started from the kept densities too).
+//! mixture is a solve in T along the isochore, a saturation per step (431 ns at
+//! 373.15 K; 531 ns at 640 K, its density solves started from the kept densities too).
+//! A saturation takes both phases' sums side by side, the same additions in the same
+//! order, so that their two chains of additions overlap.
 #![warn(missing_docs)]
 
 /// The crate's version, as its manifest gives it (recorded in the outputs that use it).
