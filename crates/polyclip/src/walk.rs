@@ -181,7 +181,7 @@ type Edges = [usize; 4];
 /// of its other end); the computed values bound the exact ones to within a few percent
 /// (each side being beyond `tol`, each edge is longer than `0.97·tol/D`, some 70 times
 /// `2η`), which `λ = 1 + LEVER·|E'|·|σ|/((|σ| + |σ'|)·|E|)` more than covers. A ring vertex
-/// `p` that the check finds inside from the corner `c` (see [`Frame::inside_beside`]) is
+/// `p` that the check finds inside from the corner `c` (its test beside a crossing) is
 /// further than `γ_c − drift − |p − c|` from every edge line not through `c`, and the
 /// other edge at `c` gives its own distance `σ/|E|` (a crossing edge's is a crossing's
 /// side); where the check tests every edge line, each gives its distance. The certificate
