@@ -9,12 +9,16 @@ struct Eq29 {
     /// T − n₁₀.
     shift: f64,
     a: f64,
-    b: f64,
     beta: f64,
-    /// dA/dϑ, dB/dϑ, dC/dϑ.
+    /// dA/dϑ, dB/dϑ.
     da: f64,
     db: f64,
-    dc: f64,
+    /// β², ∂F/∂β = 2Aβ + B, dβ/dϑ = −∂F/∂ϑ / ∂F/∂β and dϑ/dT = 1 − n₉/(T − n₁₀)², with
+    /// F(β, ϑ) = Aβ² + Bβ + C (Eq. 29 differentiated implicitly).
+    beta2: f64,
+    f_beta: f64,
+    beta_theta: f64,
+    theta_t: f64,
 }
 
 #[inline(always)]
@@ -25,14 +29,24 @@ fn eq29(t: f64) -> Eq29 {
     let a = theta * theta + n[0] * theta + n[1];
     let b = n[2] * theta * theta + n[3] * theta + n[4];
     let c = n[5] * theta * theta + n[6] * theta + n[7];
+    let beta = 2.0 * c / (-b + (b * b - 4.0 * a * c).sqrt());
+    let (da, db, dc) = (
+        2.0 * theta + n[0],
+        2.0 * n[2] * theta + n[3],
+        2.0 * n[5] * theta + n[6],
+    );
+    let beta2 = beta * beta;
+    let f_beta = 2.0 * a * beta + b;
     Eq29 {
         shift,
         a,
-        b,
-        beta: 2.0 * c / (-b + (b * b - 4.0 * a * c).sqrt()),
-        da: 2.0 * theta + n[0],
-        db: 2.0 * n[2] * theta + n[3],
-        dc: 2.0 * n[5] * theta + n[6],
+        beta,
+        da,
+        db,
+        beta2,
+        f_beta,
+        beta_theta: -(da * beta2 + db * beta + dc) / f_beta,
+        theta_t: 1.0 - n[8] / (shift * shift),
     }
 }
 
@@ -41,20 +55,14 @@ fn eq29(t: f64) -> Eq29 {
 #[inline]
 pub(crate) fn p_sat_and_slope(t: f64) -> (f64, f64) {
     let Eq29 {
-        shift,
-        a,
-        b,
         beta,
-        da,
-        db,
-        dc,
+        beta2,
+        beta_theta,
+        theta_t,
+        ..
     } = eq29(t);
-    let beta2 = beta * beta;
     let p = beta2 * beta2;
-    // The implicit derivative of Eq. 29 gives dβ/dϑ, and dϑ/dT = 1 − n₉/(T − n₁₀)².
-    let dbeta_dtheta = -(da * beta2 + db * beta + dc) / (2.0 * a * beta + b);
-    let dtheta_dt = 1.0 - R4[8] / (shift * shift);
-    let dp_dt = 4.0 * beta2 * beta * dbeta_dtheta * dtheta_dt;
+    let dp_dt = 4.0 * beta2 * beta * beta_theta * theta_t;
     (p * 1e6, dp_dt * 1e6)
 }
 
@@ -68,19 +76,17 @@ pub(crate) fn p_sat_curvature(t: f64) -> f64 {
     let Eq29 {
         shift,
         a,
-        b,
         beta,
         da,
         db,
-        dc,
+        beta2,
+        f_beta,
+        beta_theta: d1,
+        theta_t,
     } = eq29(t);
-    let beta2 = beta * beta;
-    let f_beta = 2.0 * a * beta + b;
-    let d1 = -(da * beta2 + db * beta + dc) / f_beta;
     let f_theta_theta = 2.0 * beta2 + 2.0 * n[2] * beta + 2.0 * n[5];
     let f_theta_beta = 2.0 * da * beta + db;
     let d2 = -(f_theta_theta + 2.0 * f_theta_beta * d1 + 2.0 * a * d1 * d1) / f_beta;
-    let theta_t = 1.0 - n[8] / (shift * shift);
     let theta_tt = 2.0 * n[8] / (shift * shift * shift);
     let (beta_t, beta_tt) = (d1 * theta_t, d2 * theta_t * theta_t + d1 * theta_tt);
     (12.0 * beta2 * beta_t * beta_t + 4.0 * beta2 * beta * beta_tt) * 1e6
