@@ -276,7 +276,18 @@ pub(crate) fn evaluate(pair: &mut Pair, bodies: [u32; 2], frame: &Frame<'_>) -> 
         &frame.shapes[pair.a as usize],
         &frame.shapes[pair.b as usize],
     );
-    let shift = (pair.image + bb.image - ba.image) as f64 * frame.period_m;
+    let periods = pair.image + bb.image - ba.image;
+    // polyclip's coherence certificates take `b`'s shifted polygon for the exact image of
+    // its body's pose: the product k·L is exact for |k| ≤ 2 (twice L is exact, three times
+    // it need not be), and a candidate pair is at most two periods off, its world polygons
+    // lying in or next to [0, L).
+    debug_assert!(
+        periods.abs() <= 2,
+        "pair ({}, {}) is {periods} periods apart",
+        pair.a,
+        pair.b
+    );
+    let shift = periods as f64 * frame.period_m;
     let (pa, pb) = (&frame.world[pair.a as usize], &frame.world[pair.b as usize]);
     let offset = Vec2::new(shift, 0.0);
     let gap = pair
