@@ -14,7 +14,7 @@ use crate::constants::{
 use crate::error::{Bound, Error, Pair, Quantity, finite};
 use crate::pairs::{Side, check_pressure, single_phase_on};
 use crate::point::Point;
-use crate::saturation::{self, Phases, Saturation};
+use crate::saturation::{self, Line, Phases, Saturation};
 use crate::solve::{self, Outcome, Tolerance};
 use crate::state::{Region, State};
 use crate::{backward, region1, region2, region3, region4, region5};
@@ -477,6 +477,34 @@ fn uv_mixture(u: f64, v: f64, t0: f64, near: Option<&Phases>) -> Option<State> {
         Ok::<_, Error>(((sat.u(x) - u) / scale, sat.cv(x) / scale, (sat, x)))
     })
     .ok()?;
+    mixture_found(outcome)
+}
+
+/// [`uv_mixture`] from the saturation `first` at its T, which is the solve's first
+/// evaluation (see [`uv_mixture_stepped`]): the same solve, one saturation fewer. Out of
+/// line, so that the usual path does not carry a copy of `first`, and apart from
+/// [`uv_mixture`], so that the solve below 623.15 K is the code it was.
+#[cold]
+#[inline(never)]
+fn uv_mixture_after(u: f64, v: f64, near: &Phases, first: &Saturation) -> Option<State> {
+    let (t0, mut first) = (first.t, Some(*first));
+    let outcome = solve::increasing(T_MIN, TC, t0, OUTER_TOL, |t| {
+        let sat = match first.take() {
+            Some(sat) if sat.t == t => sat,
+            _ => saturation::at_temperature_near(t, Some(near))?,
+        };
+        let x = sat.quality_at_volume(v);
+        let scale = u.abs().max(R * t);
+        Ok::<_, Error>(((sat.u(x) - u) / scale, sat.cv(x) / scale, (sat, x)))
+    })
+    .ok()?;
+    mixture_found(outcome)
+}
+
+/// The mixture a two-phase (u, v) solve found, if it found one (0 ≤ x ≤ 1, the residual
+/// within 100 times the tolerance, as a stalled solve may end).
+#[inline(always)]
+fn mixture_found(outcome: Outcome<(Saturation, f64)>) -> Option<State> {
     match outcome {
         Outcome::Found {
             value: (sat, x),
@@ -593,7 +621,7 @@ fn uv_warm(u: f64, v: f64, warm: &State) -> Option<State> {
         Region::Two => uv_in_gibbs_region(Region::Two, u, v, p0, t0),
         Region::Five => uv_in_gibbs_region(Region::Five, u, v, p0, t0),
         Region::Three => uv_region3(u, v, predict_t(warm, u, v)),
-        Region::Four => uv_mixture(u, v, predict_t(warm, u, v), warm.phases()).or_else(|| {
+        Region::Four => uv_mixture_warm(u, v, warm).or_else(|| {
             let x = warm.x().unwrap_or(0.0);
             if x < 0.5 && warm.t() <= T_13 {
                 uv_in_gibbs_region(Region::One, u, v, warm.p(), warm.t())
@@ -602,6 +630,88 @@ fn uv_warm(u: f64, v: f64, warm: &State) -> Option<State> {
             }
         }),
     }
+}
+
+/// The warm two-phase (u, v) solve: [`uv_mixture`] from the predicted T, and above
+/// 623.15 K, where `warm` keeps its saturated phases, from one first step beyond it.
+///
+/// There the predicted T is off by about ½(c_v′/c_v)ΔT² (9e-9 K for a step of 0.9 mK at
+/// 640 K), so the solve's first evaluation, a full saturation, only yields a Newton step
+/// and a second evaluation the answer. The first step instead takes at the predicted T
+/// the mixture's energy alone ([`saturation::mixture_energy_near`]: the density solve and
+/// one of Eq. 28's six sums) and the slope from what `warm` keeps ([`uv_first_step`]);
+/// the solve then starts where that step lands, the T its own Newton step lands on but for
+/// a last bit now and then, and its first evaluation is the answer wherever its second was:
+/// the same solve, with its same tolerance, from a start one step further on. Where the
+/// step is not taken, or the solve from it ends below 623.15 K or not on a mixture, the
+/// solve from the predicted T decides as before, so that no state at or below 623.15 K
+/// changes.
+fn uv_mixture_warm(u: f64, v: f64, warm: &State) -> Option<State> {
+    let t1 = predict_t(warm, u, v);
+    if let (Some(near), Some(line)) = (warm.phases(), warm.line()) {
+        if let Some(t2) = uv_first_step(u, v, warm, line, near, t1) {
+            if let Some(state) = uv_mixture_stepped(u, v, near, t2) {
+                return Some(state);
+            }
+        }
+    }
+    uv_mixture(u, v, t1, warm.phases())
+}
+
+/// [`uv_mixture`] from `t2`, where [`uv_first_step`] landed, counting that step; `None`
+/// unless its state lies above 623.15 K. Its first evaluation is taken here, and where
+/// that is the answer the state made of it directly, as the solve would.
+fn uv_mixture_stepped(u: f64, v: f64, near: &Phases, t2: f64) -> Option<State> {
+    let sat = saturation::at_temperature_near(t2, Some(near)).ok()?;
+    let x = sat.quality_at_volume(v);
+    let f = (sat.u(x) - u) / u.abs().max(R * t2);
+    let state = if f.abs() <= OUTER_TOL.f && (0.0..=1.0).contains(&x) {
+        State::mixture(&sat, x, 2)
+    } else {
+        uv_mixture_after(u, v, near, &sat)?.with_iterations_added(1)
+    };
+    (state.t() > T_13).then_some(state)
+}
+
+/// Below this distance (K) of the predicted T from the warm mixture's, the predicted T is
+/// the solve's answer already (off by 1e-13 K at 640 K, 6e-13 K at 646 K, for 3e-6 K), and
+/// [`uv_first_step`] is not taken.
+const FIRST_STEP_MIN_K: f64 = 3e-6;
+/// Beyond this distance (K) [`uv_first_step`] is not taken: its slope, off by F‴ΔT²/6,
+/// leaves the step further from the root than the exact slope's (1e-11 K and more at
+/// 646 K for 4 mK, 2e-10 K at 640 K for 30 mK, where the solve's own Newton step lands
+/// within the round-off of F).
+const FIRST_STEP_MAX_K: f64 = 2e-3;
+
+/// Newton's step in T from `t1`, the T predicted from the warm mixture `warm` (which
+/// keeps `line` and `near`), on F(T) = u_mix(T; v) − u: F(T₁) from the saturated phases
+/// at T₁ started from `near` ([`saturation::mixture_energy_near`]), and F′(T₁) as the
+/// slope at T₁ of the parabola through F(T₀), F′(T₀) = c_v and F(T₁), with no derivative
+/// evaluated. That slope is off F′(T₁) by F‴ΔT²/6 (Taylor's theorem) and by F's round-off
+/// over ΔT: 2e-9 of c_v at 640 K for ΔT = 0.9 mK, 5e-7 for 47 µK, where the step it scales
+/// is 9e-9 K and 2e-11 K, so that the step lands where Newton's with the exact slope does,
+/// but for its last bit now and then. F(T₀) is `warm`'s u moved along its isotherm to v, where
+/// a mixture's u is linear in v, with slope (u″ − u′)/(v″ − v′) =
+/// (g″ − g′ + T(s″ − s′))/(v″ − v′) − p from `line`. `None` where the step is below
+/// [`FIRST_STEP_MIN_K`], `near` gives no start at T₁, or the slope or the step is not
+/// what a smooth F gives (not positive, or the step longer than T₁ − T₀).
+fn uv_first_step(u: f64, v: f64, warm: &State, line: &Line, near: &Phases, t1: f64) -> Option<f64> {
+    let (t0, dt) = (warm.t(), t1 - warm.t());
+    if !(FIRST_STEP_MIN_K <= dt.abs() && dt.abs() <= FIRST_STEP_MAX_K && line.dv > 0.0) {
+        return None;
+    }
+    // What does not wait for the saturation at T₁, ahead of it.
+    let du_dv = (line.dg + t0 * line.ds) / line.dv - warm.p();
+    let f0 = warm.u() + du_dv * (v - warm.v()) - u;
+    let two_over_dt = 2.0 / dt;
+    let f1 = saturation::mixture_energy_near(t1, v, near)? - u;
+    if (f1 / u.abs().max(R * t1)).abs() <= OUTER_TOL.f {
+        // The predicted T is the answer, as the solve from it finds in one evaluation.
+        return None;
+    }
+    let slope = (f1 - f0) * two_over_dt - warm.cv();
+    let t2 = t1 - f1 / slope;
+    (slope > 0.0 && (t2 - t1).abs() <= dt.abs()).then_some(t2)
 }
 
 fn check_uv(u: f64, v: f64) -> Result<(f64, f64), Error> {
@@ -1710,7 +1820,10 @@ impl State {
     /// it is, as the shearband simulation's results depend on its last bits.) From a
     /// mixture above 623.15 K, the solve's saturated densities start from the ones `warm`
     /// keeps (see [`State::from_pair_warm`]): the same states to the density solve's
-    /// round-off, in about half the time; below 623.15 K nothing changes.
+    /// round-off, in about half the time; and for a step of 3 µK to 2 mK its first Newton
+    /// step takes the mixture's energy alone, with the slope from what `warm` keeps, so that
+    /// the answer comes from one full saturation where it came from two: the same state,
+    /// mostly bit for bit, else to the solve's tolerance. Below 623.15 K nothing changes.
     ///
     /// # Errors
     /// As [`State::from_uv`].
@@ -2073,5 +2186,88 @@ impl State {
             return Err(ambiguous([cold.t, warm.t()]));
         }
         solve_at_p_above(AtP::V, p, v, t_max_density)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The warm two-phase (u,v) solve one step from a mixture above 623.15 K, the step
+    /// within the first step's range (3 µK to 2 mK in T, either way, v moved too), against
+    /// the solve from the predicted T (`uv_mixture`, the warm path before the first step,
+    /// which the integration tests hold to the general solve). The first step lands on the
+    /// T that solve's Newton step from the predicted T lands on: bit for bit in 98.5 % of
+    /// these steps, one ulp off where the slopes' difference rounds the step the other way,
+    /// and 1.2e-11 K off once, where the solve's saturation declined the densities Newton
+    /// settled on from the kept phases and solved afresh from the auxiliary ones (within
+    /// round-off of them; the first step does not check them); always within 1e-10 K.
+    /// Where that T was the solve's answer (its second evaluation, in 57 % of these steps)
+    /// the state is the same, bit for bit, iteration count included; elsewhere (the solve
+    /// went on, its residual at round-off) it has the same (u,v) to the solve's acceptance
+    /// (its residual within 100 times its tolerance, as `uv_mixture` requires) and T within
+    /// 1e-9 K.
+    #[test]
+    fn the_first_step_lands_where_the_solves_newton_step_did() {
+        let (mut n, mut landed, mut answered) = (0, 0, 0);
+        let mut worst = 0.0f64;
+        let mut k = 0u32;
+        let mut t0 = T_13 + 0.003;
+        while t0 <= TC - 1.0 {
+            for x0 in [0.03, 0.5, 0.97] {
+                let warm = State::from_tx(t0, x0).unwrap();
+                let (near, line) = (warm.phases().unwrap(), warm.line().unwrap());
+                for dt in [-1.9e-3, -4e-4, -3e-5, 5e-6, 2e-4, 9e-4, 1.9e-3] {
+                    k += 1;
+                    let dv = [0.0, 1e-9, -3e-7][(k % 3) as usize];
+                    let (u, v) = (warm.u() + warm.cv() * dt, warm.v() * (1.0 + dv));
+                    let context = format!("T = {t0}, x = {x0}, ΔT = {dt}, Δv/v = {dv}");
+                    // The solve's first evaluation and Newton step, as `solve::increasing`
+                    // takes them.
+                    let t1 = predict_t(&warm, u, v);
+                    let sat = saturation::at_temperature_near(t1, Some(near)).unwrap();
+                    let (x, scale) = (sat.quality_at_volume(v), u.abs().max(R * t1));
+                    let (f, df) = ((sat.u(x) - u) / scale, sat.cv(x) / scale);
+                    let newton = t1 - f / df;
+                    let Some(t2) = uv_first_step(u, v, &warm, line, near, t1) else {
+                        assert!(f.abs() <= OUTER_TOL.f, "{context}: no first step");
+                        continue;
+                    };
+                    n += 1;
+                    landed += (t2 == newton) as u32;
+                    worst = worst.max((t2 - newton).abs());
+                    assert!(
+                        (t2 - newton).abs() <= 1e-10,
+                        "{context}: {t2} against {newton}"
+                    );
+                    let before = uv_mixture(u, v, t1, Some(near)).unwrap();
+                    let now = uv_warm(u, v, &warm).unwrap();
+                    // Where the solve's second evaluation, at its Newton step, is its answer.
+                    let sat = saturation::at_temperature_near(newton, Some(near)).unwrap();
+                    let x = sat.quality_at_volume(v);
+                    if ((sat.u(x) - u) / u.abs().max(R * newton)).abs() <= OUTER_TOL.f {
+                        answered += 1;
+                        assert_eq!(before.t(), newton, "{context}");
+                        if t2 == newton {
+                            assert_eq!(now, before, "{context}");
+                        }
+                    }
+                    let scale = u.abs().max(R * now.t());
+                    assert!(
+                        ((now.u() - u) / scale).abs() <= 100.0 * OUTER_TOL.f
+                            && (now.v() / v - 1.0).abs() <= 1e-15
+                            && (now.t() - before.t()).abs() <= 1e-9,
+                        "{context}: {now:?} against {before:?}"
+                    );
+                }
+            }
+            t0 += 0.0931;
+        }
+        println!(
+            "{n} first steps: {landed} on the solve's Newton step bit for bit (the others \
+             within {worst:e} K), {answered} on its answer"
+        );
+        assert!(landed * 100 >= 97 * n, "{landed} of {n} landed");
+        assert!(answered * 2 >= n, "{answered} of {n} answered");
     }
 }

@@ -170,6 +170,26 @@ impl<const N: usize> Terms<N> {
         (Sums::from(acc), Sums::from(other_acc))
     }
 
+    /// One of the six [`Sums`] (`weight`, in the order of their fields) over the power
+    /// tables `a_pow` and `c_pow`, both with `b_pow`, the two side by side: the bits of
+    /// that field of [`Terms::sums`] over each, the same additions in the same order.
+    #[inline]
+    pub(crate) fn weighted_sums_beside(
+        &self,
+        weight: usize,
+        a_pow: &[f64],
+        c_pow: &[f64],
+        b_pow: &[f64],
+    ) -> (f64, f64) {
+        let (mut a, mut c) = (0.0, 0.0);
+        for (&(i, j), w) in self.idx.iter().zip(&self.weights) {
+            let (w, b) = (w[weight], b_pow[j]);
+            a += w * (a_pow[i] * b);
+            c += w * (c_pow[i] * b);
+        }
+        (a, c)
+    }
+
     /// Adds the terms `lo..hi` of the table (as far as it goes) to `acc`, in order, as
     /// [`Terms::sums`] adds them.
     #[inline(always)]

@@ -86,6 +86,23 @@ const _: () = {
     }
 };
 
+/// Where each I's run of [`PHI_DELTA_TERMS`] ends: the terms with Iᵢ = I are
+/// `RUN_END[I - 1]..RUN_END[I]` (`RUN_END[0]` = 0).
+const RUN_END: [usize; 12] = {
+    let mut out = [0; 12];
+    let mut k = 0;
+    let mut i = 1;
+    while i < 12 {
+        while k < PHI_DELTA_TERMS.len() && PHI_DELTA_TERMS[k].0 == i {
+            k += 1;
+        }
+        out[i] = k;
+        i += 1;
+    }
+    assert!(k == PHI_DELTA_TERMS.len(), "every term has 1 ≤ I ≤ 11");
+    out
+};
+
 /// R7-97 Eq. 28's pressure on the isotherm T as a polynomial in δ = ρ/ρc:
 /// δφ_δ = n₁ + Σ_{I=1}^{11} a_I δ^I with a_I = I Σ nᵢ τ^Jᵢ over the terms of Table 30 whose
 /// Iᵢ = I.
@@ -103,21 +120,25 @@ pub(crate) struct Isotherm {
 
 impl Isotherm {
     pub(crate) fn new(t: f64) -> Isotherm {
-        let t_pow = powers::<27>(TC / t, 0);
+        Isotherm::from_powers(t, &powers::<27>(TC / t, 0))
+    }
+
+    /// [`Isotherm::new`] from the power table τ⁰…τ²⁶ of τ = T_c/`t`.
+    #[inline(always)]
+    fn from_powers(t: f64, t_pow: &[f64; 27]) -> Isotherm {
         let mut a = [0.0; 12];
         let mut magnitude = [0.0; 12];
         // The terms come by I, so each a_I is one run of them: summed in registers, the
         // same additions in the same order as into the arrays, without a store and a load
-        // between one and the next (at 640 K a saturation, `State::from_tx`, takes 310 ns in place of 320).
-        let mut k = 0;
-        while k < PHI_DELTA_TERMS.len() {
-            let i = PHI_DELTA_TERMS[k].0;
+        // between one and the next (at 640 K a saturation, `State::from_tx`, takes 310 ns
+        // in place of 320). The runs' ends are constants, so that each run is a fixed list
+        // of terms, with no test of I between one term and the next (480 instructions in
+        // place of 600).
+        for i in 1..12 {
             let (mut sum, mut size) = (0.0, 0.0);
-            while k < PHI_DELTA_TERMS.len() && PHI_DELTA_TERMS[k].0 == i {
-                let (_, j, weight, weight_abs) = PHI_DELTA_TERMS[k];
+            for &(_, j, weight, weight_abs) in &PHI_DELTA_TERMS[RUN_END[i - 1]..RUN_END[i]] {
                 sum += weight * t_pow[j];
                 size += weight_abs * t_pow[j];
-                k += 1;
             }
             a[i] = sum;
             magnitude[i] = size;
@@ -201,6 +222,44 @@ impl Isotherm {
         (pt.p - p).abs() <= self.round_off(delta) && pt.kappa_t > 0.0
     }
 }
+
+/// The saturated phases' specific volumes and internal energies at `t` (623.15 K < T < T_c)
+/// and `p` = p_s(T), by [`Isotherm::newton`] from `starts` (liquid, vapour; kg/m³), then
+/// v and u = RT·τφ_τ (R7-97 Table 31) at each density from the one of Eq. 28's sums that
+/// τφ_τ takes: the bits of the v and u of the states [`Isotherm::check_both`] makes of the
+/// same densities, the same operations in the same order, without the other five sums,
+/// the other properties or the check. `None` where Newton does not settle.
+///
+/// Not a saturation: nothing checks that the densities pass p on the stable branches. It
+/// is for the residual of a first Newton step in T whose outcome a full saturation then
+/// checks; where that check would have failed, the step costs the solve more steps, not
+/// its accuracy.
+pub(crate) fn saturated_energies(
+    t: f64,
+    p: f64,
+    starts: (f64, f64),
+) -> Option<([f64; 2], [f64; 2])> {
+    let tau = TC / t;
+    let t_pow = powers::<27>(tau, 0);
+    let isotherm = Isotherm::from_powers(t, &t_pow);
+    let (delta, _) = isotherm.newton(p, [starts.0 / RHOC, starts.1 / RHOC])?;
+    // As `check_both` passes each δ to `points_beside` as ρ, and `point` takes δ = ρ/ρc.
+    let rho = [delta[0] * RHOC, delta[1] * RHOC];
+    let (liquid, vapour) = (
+        powers::<12>(rho[0] / RHOC, 0),
+        powers::<12>(rho[1] / RHOC, 0),
+    );
+    let (liquid_sj, vapour_sj) = TERMS.weighted_sums_beside(TAU_PHI_TAU, &liquid, &vapour, &t_pow);
+    // As `Point::from_helmholtz` takes u = RT·τ·φ_τ, with φ_τ = Σ nJ δ^I τ^J / τ.
+    let rt = R * t;
+    Some((
+        [1.0 / rho[0], 1.0 / rho[1]],
+        [rt * tau * (liquid_sj / tau), rt * tau * (vapour_sj / tau)],
+    ))
+}
+
+/// The weight of [`Terms`] whose sum is τφ_τ, Σ nᵢ Jᵢ δ^Iᵢ τ^Jᵢ (`Sums::sj`).
+const TAU_PHI_TAU: usize = 3;
 
 /// Solver settings for densities: the residual is relative to p, so 4 ulp is round-off.
 const DENSITY_TOL: Tolerance = Tolerance {
@@ -394,6 +453,48 @@ mod tests {
                 "T = {t}"
             );
         }
+    }
+
+    /// [`saturated_energies`] gives the bits of the v and u of the saturated phases that
+    /// [`Isotherm::newton`] and [`Isotherm::check_both`] make from the same starts (the
+    /// full saturation's path, `saturation::settled`), from the auxiliary densities and
+    /// from starts 1e-9 off the roots, over the whole range it serves.
+    #[test]
+    fn saturated_energies_are_the_checked_states_bits() {
+        let mut n = 0;
+        let mut t = 623.15 + 1e-6;
+        while t < TC - 1.0 {
+            let p = crate::region4::p_sat(t);
+            let guess = saturated_density_guess(t);
+            let isotherm = Isotherm::new(t);
+            let (roots, _) = isotherm
+                .newton(p, [guess.0 / RHOC, guess.1 / RHOC])
+                .unwrap();
+            let near = (
+                roots[0] * RHOC * (1.0 + 1e-9),
+                roots[1] * RHOC * (1.0 - 1e-9),
+            );
+            for starts in [guess, near] {
+                let (deltas, _) = isotherm
+                    .newton(p, [starts.0 / RHOC, starts.1 / RHOC])
+                    .unwrap();
+                let (liquid, vapour) = isotherm.check_both(p, deltas).unwrap();
+                let (v, u) = saturated_energies(t, p, starts).unwrap();
+                assert_eq!(
+                    v.map(f64::to_bits),
+                    [liquid.v, vapour.v].map(f64::to_bits),
+                    "T = {t}"
+                );
+                assert_eq!(
+                    u.map(f64::to_bits),
+                    [liquid.u, vapour.u].map(f64::to_bits),
+                    "T = {t}"
+                );
+                n += 1;
+            }
+            t += 0.0173;
+        }
+        assert!(n > 2000, "{n}");
     }
 
     /// Two states on an isotherm taken side by side are [`point`] at each, bit for bit.

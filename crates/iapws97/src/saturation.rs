@@ -206,6 +206,23 @@ impl Phases {
     }
 }
 
+/// The internal energy at `t` of the mixture of specific volume `v` (J/kg, quality not
+/// limited to [0, 1]), its phases' densities solved from `near`'s starts as
+/// [`at_temperature_near`] solves them, but only v and u evaluated there (see
+/// [`region3::saturated_energies`]): for the first step of a warm two-phase (u, v) solve,
+/// whose next evaluation, a full saturation, checks it. `None` where `near` gives no start
+/// at `t` ([`NEAR_K`]) or Newton does not settle.
+pub(crate) fn mixture_energy_near(t: f64, v: f64, near: &Phases) -> Option<f64> {
+    let starts = near.starts(t)?;
+    let (v_phases, u_phases) = region3::saturated_energies(t, region4::p_sat(t), starts)?;
+    let dv = v_phases[1] - v_phases[0];
+    // As `quality_at_volume` and `Saturation::u` take them.
+    (dv > 0.0).then(|| {
+        let x = (v - v_phases[0]) / dv;
+        u_phases[0] + x * (u_phases[1] - u_phases[0])
+    })
+}
+
 /// [`at_temperature`], with the density solve started from `near` where it lies within
 /// [`NEAR_K`]: the same saturated phases, to the round-off both solves stop at (see
 /// [`settled`]), not always the same bits, as Newton's last iterate depends on its start.

@@ -223,6 +223,14 @@ impl State {
         }
     }
 
+    /// `self`, counting `more` iterations of a solve's that went before it.
+    pub(crate) fn with_iterations_added(self, more: u32) -> State {
+        State {
+            iterations: self.iterations + more,
+            ..self
+        }
+    }
+
     /// The saturated phases a mixture above 623.15 K keeps, if any (see `phases`).
     pub(crate) fn phases(&self) -> Option<&Phases> {
         self.phases.as_ref()
