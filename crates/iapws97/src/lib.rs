@@ -246,7 +246,8 @@
 //! criterion medians taken on 2026-12-13 on a 2-core Xeon shared with other work, so good
 //! to about ±20 % (the warm 640 K mixtures the least of four medians, taken later beside a
 //! study loading both cores; the region-3 and two-phase columns one run on 2026-12-14 on
-//! the idle machine). The states are a liquid at 3 MPa and 300 K, a vapour at
+//! the idle machine, the warm (u,v) at 640 K five rounds later that day beside other
+//! work). The states are a liquid at 3 MPa and 300 K, a vapour at
 //! 0.1 MPa and 500 K, R7-97 Table 33's 650 K and 500 kg/m³, 20 MPa and 1500 K, and mixtures
 //! of quality 0.5 at 373.15 K and 640 K; (p,T) on Tables 5, 15, 33 and 42. Cold is the pair's
 //! constructor on the state's values; warm is [`State::from_pair_warm`] (for (u,v)
@@ -258,7 +259,7 @@
 //! | pair, cold / warm | region 1 | region 2 | region 3 | region 5 | two-phase, 373.15 K; 640 K |
 //! | --- | --- | --- | --- | --- | --- |
 //! | (p,T), seven properties (no start needed) | 73 ns–83 ns | 98 ns–114 ns | 192 ns–204 ns | 37 ns | — |
-//! | (u,v) | 530 ns / 214 ns | 488 ns / 250 ns | 856 ns / 180 ns | 1.57 µs / 146 ns | 4.22 µs / 431 ns; 4.36 µs / 531 ns |
+//! | (u,v) | 530 ns / 214 ns | 488 ns / 250 ns | 856 ns / 180 ns | 1.57 µs / 146 ns | 4.22 µs / 431 ns; 4.36 µs / 371 ns |
 //! | (T,v) | 427 ns / 226 ns | 688 ns / 274 ns | 175 ns / 115 ns | 271 ns / 166 ns | 257 ns / 210 ns; 466 ns / 268 ns |
 //! | (p,h) | 279 ns / 228 ns | 385 ns / 254 ns | 730 ns / 212 ns | 270 ns / 167 ns | 336 ns / 282 ns; 577 ns / 378 ns |
 //! | (p,s) | 288 ns / 238 ns | 390 ns / 260 ns | 643 ns / 302 ns | 300 ns / 172 ns | 377 ns / 295 ns; 699 ns / 374 ns |
@@ -279,7 +280,10 @@
 //! in a mixture searches T along the saturation line from a second-order step, which
 //! lands within Newton's tolerance: one saturation evaluation. The warm (u,v) flash in a
 //! mixture is a solve in T along the isochore, a saturation per step (431 ns at
-//! 373.15 K; 531 ns at 640 K, its density solves started from the kept densities too).
+//! 373.15 K). Above 623.15 K its first step takes the mixture's energy alone (the density
+//! solve, started from the kept densities too, and one of Eq. 28's six sums), its slope
+//! from what the warm mixture keeps, so that one saturation is the answer where two were
+//! (371 ns at 640 K; 531 ns before).
 //! A saturation takes both phases' sums side by side, the same additions in the same
 //! order, so that their two chains of additions overlap.
 #![warn(missing_docs)]
