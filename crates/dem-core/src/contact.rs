@@ -305,14 +305,17 @@ pub(crate) fn evaluate(pair: &mut Pair, bodies: [u32; 2], frame: &Frame<'_>) -> 
     let tau = frame.tau_s;
     let p = frame.pressure_pa;
     let spring_before = pair.spring_energy_j;
-    let mut crossing = pair.crossing;
     // The bodies' travel is the odometer: each body's bounds its shapes' vertices' motion,
     // the drifts' rounding included (see `step::travelled`), and their sum rounds by at
-    // most the `2ε` of the reading that `contact_coherent` allows.
+    // most the `2ε` of the reading that `contact_coherent` allows. The hint and its
+    // certificate are updated where they are kept, and stay there (see below): a copy on
+    // the stack, stored whole and read back a field at a time, stalled the load wherever
+    // the stack's alignment split the store across cache lines (a third of a step's time
+    // in `cargo bench`'s frame).
     let contact = if separated {
         None
     } else {
-        contact_coherent(pa, pb, offset, travel, &mut crossing)
+        contact_coherent(pa, pb, offset, travel, &mut pair.crossing)
     };
 
     // The previous evaluation's forces over the drift just taken, at its arms: charged
@@ -392,29 +395,50 @@ pub(crate) fn evaluate(pair: &mut Pair, bodies: [u32; 2], frame: &Frame<'_>) -> 
                     0.0,
                 ),
             };
-            *pair = Pair {
-                a: pair.a,
-                b: pair.b,
-                image: pair.image,
-                touching: true,
-                xi_m: xi,
-                normal: n,
-                chord_m: chord,
-                area_m2: ov.area,
-                arm_a,
-                arm_b,
-                elastic_n: elastic,
-                damping_n,
-                tangential_n: tangential,
-                tangential_damping_n: tangential_damping,
-                pull_per_pa: pull,
-                spring_energy_j: 0.5 * k_t * xi * xi,
-                stiffness_n_m: k_n + k_t,
-                separating: None,
-                clear_m: 0.0,
-                travel_then_m: 0.0,
-                crossing,
-            };
+            // Every field but the pair's identity and its crossing hint, which
+            // `contact_coherent` has just updated in place: reading the hint back whole
+            // after the call's narrower stores would stall. The pattern names every field,
+            // so that a new one cannot be missed.
+            let Pair {
+                a: _,
+                b: _,
+                image: _,
+                touching,
+                xi_m,
+                normal,
+                chord_m,
+                area_m2,
+                arm_a: pair_arm_a,
+                arm_b: pair_arm_b,
+                elastic_n,
+                damping_n: pair_damping_n,
+                tangential_n,
+                tangential_damping_n,
+                pull_per_pa,
+                spring_energy_j,
+                stiffness_n_m,
+                separating,
+                clear_m,
+                travel_then_m,
+                crossing: _,
+            } = pair;
+            *touching = true;
+            *xi_m = xi;
+            *normal = n;
+            *chord_m = chord;
+            *area_m2 = ov.area;
+            *pair_arm_a = arm_a;
+            *pair_arm_b = arm_b;
+            *elastic_n = elastic;
+            *pair_damping_n = damping_n;
+            *tangential_n = tangential;
+            *tangential_damping_n = tangential_damping;
+            *pull_per_pa = pull;
+            *spring_energy_j = 0.5 * k_t * xi * xi;
+            *stiffness_n_m = k_n + k_t;
+            *separating = None;
+            *clear_m = 0.0;
+            *travel_then_m = 0.0;
             // The new forces over the drift just taken, at the new arms.
             pair.charge(v * (0.5 * tau), p, &mut d);
         }
