@@ -303,6 +303,42 @@ impl Blocks {
         area_m2: f64,
         tau_s: f64,
     ) -> Result<Exchange, BlocksError> {
+        if config.permeability_m2 == 0.0 && config.conductivity_w_mk == 0.0 {
+            self.take_nothing(water);
+            return Ok(Exchange::default());
+        }
+        self.solve_exchange(config, water, grains, area_m2, tau_s)
+    }
+
+    /// The exchange with blocks that can take nothing, impermeable and adiabatic (the
+    /// paper's): every face's conductance is zero, so [`Blocks::solve_exchange`] would
+    /// move nothing and leave the band's water, the grains and the cells as they are, its
+    /// increments all zeros. All it would change is each face's flux record, a zero with
+    /// the sign of the pressure difference across the face (0 · Δp): written here, so that
+    /// the blocks are the same bits without the cells' states, the system and its
+    /// factorization (about 2 % of a run's time with the paper's blocks).
+    fn take_nothing(&mut self, water: &PoreWater) {
+        let n = self.widths.len();
+        let p0 = self.ambient.p();
+        let band = water.state().p();
+        let node_p = |j: usize| match j {
+            0 => band,
+            j if j <= n => self.p[j - 1],
+            _ => p0,
+        };
+        let flux: Vec<f64> = (0..=n).map(|f| 0.0 * (node_p(f) - node_p(f + 1))).collect();
+        self.flux = flux;
+    }
+
+    /// [`Blocks::exchange`] through the columns' linear system.
+    fn solve_exchange(
+        &mut self,
+        config: &BlocksConfig,
+        water: &mut PoreWater,
+        grains: &mut Grains,
+        area_m2: f64,
+        tau_s: f64,
+    ) -> Result<Exchange, BlocksError> {
         let n = self.widths.len();
         let (p0, t0) = (self.ambient.p(), self.ambient.t());
         let (storage, expansion) = self.storage(config);
@@ -636,5 +672,66 @@ fn liquid(cell: usize, depth_m: f64, p_pa: f64, t_k: f64) -> Result<State, Block
         Ok(state)
     } else {
         Err(refuse(format!("IF97 region {}", state.region().number())))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Blocks, Grains};
+    use crate::config::BlocksConfig;
+    use crate::water::PoreWater;
+
+    /// Blocks that can take nothing skip the columns' system: against the system solved
+    /// (`solve_exchange`, the path every other blocks' exchange takes), every bit of the
+    /// blocks (their serialized form, which spells a zero's sign), the water and the
+    /// grains is the same, with the band's water cavitated (its pressure below the cells',
+    /// so that the first face's flux is −0), pressurized, and at the cells' pressure.
+    #[test]
+    fn blocks_that_take_nothing_are_the_solved_exchanges_bits() {
+        let (p0, t0) = (1e5, 293.15);
+        let config = BlocksConfig::default();
+        assert!(config.permeability_m2 == 0.0 && config.conductivity_w_mk == 0.0);
+        for (heat_j, volume_m3) in [(1e-3, 1.3e-6), (5e-2, 1e-6), (0.0, 1e-6)] {
+            let mut water = PoreWater::close(1e-6, p0, t0).expect("water");
+            if heat_j > 0.0 || volume_m3 != 1e-6 {
+                water
+                    .advance(heat_j, volume_m3)
+                    .expect("the band's water moves");
+            }
+            let grains = Grains {
+                mass_kg: 1e-3,
+                heat_capacity_j_kgk: 800.0,
+                temperature_k: 300.0,
+            };
+            let blocks = Blocks::new(&config, p0, t0).expect("blocks");
+            let (mut skipped, mut solved) = (
+                (blocks.clone(), water.clone(), grains),
+                (blocks, water, grains),
+            );
+            for _ in 0..3 {
+                let (b, w, g) = &mut skipped;
+                b.exchange(&config, w, g, 1e-5, 1e-5).expect("skipped");
+                let (b, w, g) = &mut solved;
+                b.solve_exchange(&config, w, g, 1e-5, 1e-5).expect("solved");
+            }
+            let json = |b: &Blocks, w: &PoreWater| {
+                (
+                    serde_json::to_string(b).unwrap(),
+                    serde_json::to_string(w).unwrap(),
+                )
+            };
+            let state = solved.1.state();
+            let context = format!("water at {} Pa, {} K", state.p(), state.t());
+            assert_eq!(
+                json(&skipped.0, &skipped.1),
+                json(&solved.0, &solved.1),
+                "{context}"
+            );
+            assert_eq!(
+                skipped.2.temperature_k.to_bits(),
+                solved.2.temperature_k.to_bits(),
+                "{context}"
+            );
+        }
     }
 }
