@@ -318,16 +318,8 @@ impl Blocks {
     /// the blocks are the same bits without the cells' states, the system and its
     /// factorization (about 2 % of a run's time with the paper's blocks).
     fn take_nothing(&mut self, water: &PoreWater) {
-        let n = self.widths.len();
-        let p0 = self.ambient.p();
-        let band = water.state().p();
-        let node_p = |j: usize| match j {
-            0 => band,
-            j if j <= n => self.p[j - 1],
-            _ => p0,
-        };
-        let flux: Vec<f64> = (0..=n).map(|f| 0.0 * (node_p(f) - node_p(f + 1))).collect();
-        self.flux = flux;
+        let dp = drops(water.state().p(), &self.p, self.ambient.p());
+        self.flux = dp.iter().map(|&dp| 0.0 * dp).collect();
     }
 
     /// [`Blocks::exchange`] through the columns' linear system.
@@ -417,19 +409,9 @@ impl Blocks {
         let share = water.heat_share(grains.mass_kg, grains.heat_capacity_j_kgk);
         let both = 2.0 * area_m2 * tau_s;
         let size = 2 * (n + 1);
-        let node_p = |j: usize| match j {
-            0 => band.p(),
-            j if j <= n => self.p[j - 1],
-            _ => p0,
-        };
-        let node_t = |j: usize| match j {
-            0 => band.t(),
-            j if j <= n => self.t[j - 1],
-            _ => t0,
-        };
         // The differences across each face before the step.
-        let dp: Vec<f64> = (0..=n).map(|f| node_p(f) - node_p(f + 1)).collect();
-        let dt: Vec<f64> = (0..=n).map(|f| node_t(f) - node_t(f + 1)).collect();
+        let dp = drops(band.p(), &self.p, p0);
+        let dt = drops(band.t(), &self.t, t0);
         let pattern = match &self.pattern {
             Some(p) => p.clone(),
             None => {
@@ -659,6 +641,18 @@ fn respond(water: &PoreWater, h_face: f64, share: f64) -> Result<Response, Block
 }
 
 /// The liquid water at (p, t) of cell `cell` (its centre `depth` from the band).
+/// The difference across each face, band's face (0) to far end (`cells.len()`), of a
+/// quantity that is `band` in the band, `cells` in the cells and `far` beyond the last.
+fn drops(band: f64, cells: &[f64], far: f64) -> Vec<f64> {
+    let n = cells.len();
+    let node = |j: usize| match j {
+        0 => band,
+        j if j <= n => cells[j - 1],
+        _ => far,
+    };
+    (0..=n).map(|f| node(f) - node(f + 1)).collect()
+}
+
 fn liquid(cell: usize, depth_m: f64, p_pa: f64, t_k: f64) -> Result<State, BlocksError> {
     let refuse = |reason: String| BlocksError::NotLiquid {
         cell,
